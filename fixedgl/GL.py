@@ -1,0 +1,24 @@
+"""``fixedgl.GL``: the drop-in for ``OpenGL.GL`` (``from fixedgl.GL import *`` works as with PyOpenGL).
+
+Constants carry GL's numeric values; functions take PyOpenGL's argument conventions and run on
+the current fixedgl context.
+"""
+
+from fixedgl.constants import *  # noqa: F403
+from fixedgl.api.attrib import glPopAttrib, glPushAttrib
+from fixedgl.api.current import *  # noqa: F403
+from fixedgl.api.enable import glCullFace, glDisable, glEnable, glFrontFace, glIsEnabled
+from fixedgl.api.lighting import (
+    glColorMaterial, glGetLightfv, glGetLightiv, glGetMaterialfv, glGetMaterialiv, glLightf,
+    glLightfv, glLighti, glLightiv, glLightModelf, glLightModelfv, glLightModeli, glLightModeliv,
+    glMaterialf, glMaterialfv, glMateriali, glMaterialiv, glShadeModel,
+)
+from fixedgl.api.matrix import (
+    glFrustum, glLoadIdentity, glLoadMatrixd, glLoadMatrixf, glLoadTransposeMatrixd,
+    glLoadTransposeMatrixf, glMatrixMode, glMultMatrixd, glMultMatrixf, glMultTransposeMatrixd,
+    glMultTransposeMatrixf, glOrtho, glPopMatrix, glPushMatrix, glRotated, glRotatef, glScaled,
+    glScalef, glTranslated, glTranslatef,
+)
+from fixedgl.api.primitives import glBegin, glEnd
+from fixedgl.api.queries import glGetBooleanv, glGetDoublev, glGetError, glGetFloatv, glGetIntegerv
+from fixedgl.errors import GLError

@@ -1,0 +1,83 @@
+"""glColor*, glNormal3*, glTexCoord*: the current vertex attributes, in every GL type.
+
+Integer components map to floats as GL specifies (Table 2.9): signed types by
+``(2c + 1) / (2^b - 1)``, unsigned by ``c / (2^b - 1)``. Each variant is one small function
+made by a factory, so the PyOpenGL names exist with their real argument lists.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import replace
+from typing import Any
+
+from fixedgl import convert
+from fixedgl.context import Context
+from fixedgl.entry import entry_point
+
+FLOAT_KINDS = ("f", "d")
+ALL_KINDS = ("b", "s", "i", "f", "d", "ub", "us", "ui")
+
+
+def _to_float(call: str, values: tuple[float, ...], kind: str, normalized: bool) -> tuple[float, ...]:
+    if kind in FLOAT_KINDS:
+        return values
+    convert.check_integer_range(call, values, kind)
+    if not normalized:
+        return values
+    if kind in convert.SIGNED_BITS:
+        return convert.normalized_signed(values, convert.SIGNED_BITS[kind])
+    return convert.normalized_unsigned(values, convert.UNSIGNED_BITS[kind])
+
+
+def _components(call: str, args: tuple[Any, ...], size: int, vector_form: bool) -> tuple[float, ...]:
+    if vector_form:
+        if len(args) != 1:
+            raise TypeError(f"{call} takes one sequence of {size} values, got {len(args)} arguments")
+        return convert.vector(call, args[0], size)
+    if len(args) != size:
+        raise TypeError(f"{call} takes {size} arguments, got {len(args)}")
+    return tuple(convert.scalar(call, a) for a in args)
+
+
+def _make(name: str, size: int, kind: str, vector_form: bool, normalized: bool,
+          store: Callable[[Context, tuple[float, ...]], None]) -> Callable[..., None]:
+    def impl(ctx: Context, *args: Any) -> None:
+        store(ctx, _to_float(name, _components(name, args, size, vector_form), kind, normalized))
+
+    impl.__name__ = impl.__qualname__ = name
+    impl.__doc__ = f"Set the current attribute from {size} GL{kind} values{' (a sequence)' * vector_form}."
+    return entry_point(inside_begin=True)(impl)
+
+
+def _store_color(ctx: Context, rgba: tuple[float, ...]) -> None:
+    ctx.set_current_color((*rgba, 1.0) if len(rgba) == 3 else rgba)  # type: ignore[arg-type]
+
+
+def _store_normal(ctx: Context, normal: tuple[float, ...]) -> None:
+    ctx.current = replace(ctx.current, normal=normal)
+
+
+def _store_texcoord(ctx: Context, coords: tuple[float, ...]) -> None:
+    """Missing coordinates take the defaults of (s, t, r, q) = (0, 0, 0, 1)."""
+    ctx.current = replace(ctx.current, texture_coords=coords + (0.0, 0.0, 0.0, 1.0)[len(coords):])
+
+
+def _variants(prefix: str, sizes: tuple[int, ...], kinds: tuple[str, ...], normalized: bool,
+              store: Callable[[Context, tuple[float, ...]], None]) -> dict[str, Callable[..., None]]:
+    functions = {}
+    for size in sizes:
+        for kind in kinds:
+            for vector_form in (False, True):
+                name = f"{prefix}{size}{kind}{'v' * vector_form}"
+                functions[name] = _make(name, size, kind, vector_form, normalized, store)
+    return functions
+
+
+# Colors and normals given as integers are normalized; texture coordinates are not.
+COLOR_FUNCTIONS = _variants("glColor", (3, 4), ALL_KINDS, True, _store_color)
+NORMAL_FUNCTIONS = _variants("glNormal", (3,), ("b", "s", "i", "f", "d"), True, _store_normal)
+TEXCOORD_FUNCTIONS = _variants("glTexCoord", (1, 2, 3, 4), ("s", "i", "f", "d"), False, _store_texcoord)
+
+globals().update(COLOR_FUNCTIONS, **NORMAL_FUNCTIONS, **TEXCOORD_FUNCTIONS)
+__all__ = sorted([*COLOR_FUNCTIONS, *NORMAL_FUNCTIONS, *TEXCOORD_FUNCTIONS])

@@ -1,0 +1,126 @@
+"""glGet{Booleanv,Integerv,Floatv,Doublev} and glGetError.
+
+``QUERIES`` maps each pname to a reader of the context and the rule for turning its values into
+integers (GL 2.1 section 6.1.2, as Mesa 22.3 applies it). Results come back as PyOpenGL returns
+them: a numpy scalar for one value, an array for several, a 4x4 array for matrices (element
+[i][j] is column i, row j, i.e. GL's column-major memory).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from fixedgl import constants as gl
+from fixedgl import convert
+from fixedgl.context import Context
+from fixedgl.entry import entry_point
+from fixedgl.errors import invalid_enum
+from fixedgl.state import (
+    CAPABILITIES,
+    MAX_ATTRIB_STACK_DEPTH,
+    MAX_LIGHTS,
+    MAX_MODELVIEW_STACK_DEPTH,
+    MAX_PROJECTION_STACK_DEPTH,
+    MAX_TEXTURE_STACK_DEPTH,
+)
+
+Reader = Callable[[Context], Any]
+# Integer conversions by kind. "mapped": colors/normals/matrices (Mesa's FLOAT_TO_INT);
+# "rounded": other floats; "exact": values that already are integers (enums, counts, booleans).
+TO_INT = {
+    "mapped": convert.float_to_int_mapped,
+    "rounded": convert.float_to_int_rounded,
+    "exact": convert.float_to_int_truncated,
+}
+
+
+def _matrix(mode: int, transpose: bool = False) -> Reader:
+    def read(ctx: Context) -> np.ndarray:
+        m = ctx.stacks[mode].top
+        return m if transpose else m.T  # GL memory order is column-major
+
+    return read
+
+
+QUERIES: dict[int, tuple[Reader, str]] = {
+    gl.GL_CURRENT_COLOR: (lambda c: c.current.color, "mapped"),
+    gl.GL_CURRENT_SECONDARY_COLOR: (lambda c: c.current.secondary_color, "mapped"),
+    gl.GL_CURRENT_NORMAL: (lambda c: c.current.normal, "mapped"),
+    gl.GL_CURRENT_TEXTURE_COORDS: (lambda c: c.current.texture_coords, "rounded"),
+    gl.GL_LIGHT_MODEL_AMBIENT: (lambda c: c.lighting.model.ambient, "mapped"),
+    gl.GL_LIGHT_MODEL_LOCAL_VIEWER: (lambda c: c.lighting.model.local_viewer, "exact"),
+    gl.GL_LIGHT_MODEL_TWO_SIDE: (lambda c: c.lighting.model.two_side, "exact"),
+    gl.GL_LIGHT_MODEL_COLOR_CONTROL: (lambda c: c.lighting.model.color_control, "exact"),
+    gl.GL_COLOR_MATERIAL_FACE: (lambda c: c.lighting.color_material.face, "exact"),
+    gl.GL_COLOR_MATERIAL_PARAMETER: (lambda c: c.lighting.color_material.mode, "exact"),
+    gl.GL_SHADE_MODEL: (lambda c: c.lighting.shade_model, "exact"),
+    gl.GL_FRONT_FACE: (lambda c: c.polygon.front_face, "exact"),
+    gl.GL_CULL_FACE_MODE: (lambda c: c.polygon.cull_face_mode, "exact"),
+    gl.GL_MATRIX_MODE: (lambda c: c.matrix_mode, "exact"),
+    gl.GL_MODELVIEW_MATRIX: (_matrix(gl.GL_MODELVIEW), "mapped"),
+    gl.GL_PROJECTION_MATRIX: (_matrix(gl.GL_PROJECTION), "mapped"),
+    gl.GL_TEXTURE_MATRIX: (_matrix(gl.GL_TEXTURE), "mapped"),
+    gl.GL_TRANSPOSE_MODELVIEW_MATRIX: (_matrix(gl.GL_MODELVIEW, True), "mapped"),
+    gl.GL_TRANSPOSE_PROJECTION_MATRIX: (_matrix(gl.GL_PROJECTION, True), "mapped"),
+    gl.GL_TRANSPOSE_TEXTURE_MATRIX: (_matrix(gl.GL_TEXTURE, True), "mapped"),
+    gl.GL_MODELVIEW_STACK_DEPTH: (lambda c: c.stacks[gl.GL_MODELVIEW].depth, "exact"),
+    gl.GL_PROJECTION_STACK_DEPTH: (lambda c: c.stacks[gl.GL_PROJECTION].depth, "exact"),
+    gl.GL_TEXTURE_STACK_DEPTH: (lambda c: c.stacks[gl.GL_TEXTURE].depth, "exact"),
+    gl.GL_ATTRIB_STACK_DEPTH: (lambda c: len(c.attrib_stack), "exact"),
+    gl.GL_MAX_MODELVIEW_STACK_DEPTH: (lambda c: MAX_MODELVIEW_STACK_DEPTH, "exact"),
+    gl.GL_MAX_PROJECTION_STACK_DEPTH: (lambda c: MAX_PROJECTION_STACK_DEPTH, "exact"),
+    gl.GL_MAX_TEXTURE_STACK_DEPTH: (lambda c: MAX_TEXTURE_STACK_DEPTH, "exact"),
+    gl.GL_MAX_ATTRIB_STACK_DEPTH: (lambda c: MAX_ATTRIB_STACK_DEPTH, "exact"),
+    gl.GL_MAX_LIGHTS: (lambda c: MAX_LIGHTS, "exact"),
+    gl.GL_MAX_CLIP_PLANES: (lambda c: 6, "exact"),
+} | {cap: ((lambda c, cap=cap: c.enabled[cap]), "exact") for cap in CAPABILITIES}
+
+
+def _read(ctx: Context, pname: int) -> tuple[np.ndarray, str]:
+    entry = QUERIES.get(pname)
+    if entry is None:
+        raise invalid_enum(f"{pname!r} is not a state glGet knows")
+    reader, int_kind = entry
+    return np.asarray(reader(ctx), dtype=np.float64), int_kind
+
+
+def _result(values: np.ndarray, dtype: type) -> Any:
+    values = values.astype(dtype)
+    return values.reshape(-1)[0] if values.size == 1 else values
+
+
+@entry_point()
+def glGetFloatv(ctx: Context, pname: int) -> Any:
+    values, _ = _read(ctx, pname)
+    return _result(values, np.float32)
+
+
+@entry_point()
+def glGetDoublev(ctx: Context, pname: int) -> Any:
+    values, _ = _read(ctx, pname)
+    return _result(values, np.float64)
+
+
+@entry_point()
+def glGetIntegerv(ctx: Context, pname: int) -> Any:
+    values, int_kind = _read(ctx, pname)
+    return _result(TO_INT[int_kind](values), np.int32)
+
+
+@entry_point()
+def glGetBooleanv(ctx: Context, pname: int) -> Any:
+    values, _ = _read(ctx, pname)
+    return _result(values != 0, np.uint8)
+
+
+@entry_point(on_error=gl.GL_NO_ERROR)
+def glGetError(ctx: Context) -> int:
+    """Return and clear the error flag (only meaningful with error checking off)."""
+    return convert.named(ctx.errors.take(), ERROR_CODES)
+
+
+ERROR_CODES = (gl.GL_NO_ERROR, gl.GL_INVALID_ENUM, gl.GL_INVALID_VALUE, gl.GL_INVALID_OPERATION,
+               gl.GL_STACK_OVERFLOW, gl.GL_STACK_UNDERFLOW, gl.GL_OUT_OF_MEMORY)

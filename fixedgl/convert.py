@@ -1,0 +1,123 @@
+"""Python arguments in, GL values out: coercion, GL's integer mappings, query conversions.
+
+PyOpenGL accepts scalars, tuples, lists and numpy arrays; so does fixedgl. A malformed argument
+(a string, too few components, a non-number) is a Python error naming the call, not a GL error.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+import numpy as np
+
+INT32_MAX = 2**31 - 1
+INT32_MIN = -(2**31)
+
+# Bits of each GL integer type, for the spec's normalized mappings (GL 2.1, Table 2.9).
+SIGNED_BITS = {"b": 8, "s": 16, "i": 32}
+UNSIGNED_BITS = {"ub": 8, "us": 16, "ui": 32}
+
+
+def _reject_text(call: str, value: Any) -> None:
+    if isinstance(value, (str, bytes, bytearray)):
+        raise TypeError(f"{call}: expected a number or a sequence of numbers, got {value!r}")
+
+
+def scalar(call: str, value: Any) -> float:
+    """One number (a bool, int, float or 1-element array)."""
+    _reject_text(call, value)
+    try:
+        array = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(f"{call}: expected a number, got {value!r}") from None
+    if array.size != 1:
+        raise ValueError(f"{call}: expected one number, got {array.size} values")
+    return float(array.reshape(()))
+
+
+def integer(call: str, value: Any) -> int:
+    """One integer; floats are truncated towards zero as a C call would."""
+    return int(scalar(call, value))
+
+
+def vector(call: str, value: Any, count: int) -> tuple[float, ...]:
+    """``count`` numbers from a scalar (``count == 1``) or a sequence of at least ``count``.
+
+    As in C, where a pointer is read for as many values as the parameter has, longer sequences are
+    accepted and only the first ``count`` values are read; shorter ones are an error.
+    """
+    _reject_text(call, value)
+    try:
+        array = np.asarray(value, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        raise TypeError(f"{call}: expected {count} numbers, got {value!r}") from None
+    if array.size < count:
+        raise ValueError(f"{call}: expected {count} value{'s' * (count > 1)}, got {array.size}")
+    return tuple(float(v) for v in array[:count])
+
+
+def matrix(call: str, value: Any) -> np.ndarray:
+    """A 4x4 matrix from 16 numbers in GL's column-major order, as a row-major float64 array."""
+    _reject_text(call, value)
+    try:
+        array = np.asarray(value, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        raise TypeError(f"{call}: expected 16 numbers, got {value!r}") from None
+    if array.size != 16:
+        raise ValueError(f"{call}: expected 16 values (a 4x4 matrix), got {array.size}")
+    return array.reshape(4, 4).T.copy()
+
+
+def named(value: Any, choices: Iterable[int]) -> int:
+    """The named GL constant among ``choices`` equal to ``value`` (state stores named enums)."""
+    return next(c for c in choices if c == value)
+
+
+def normalized_signed(values: tuple[float, ...], bits: int) -> tuple[float, ...]:
+    """GL's signed-integer to float mapping ``(2c + 1) / (2^b - 1)`` (color and normal components)."""
+    scale = float(2**bits - 1)
+    return tuple((2.0 * v + 1.0) / scale for v in values)
+
+
+def normalized_unsigned(values: tuple[float, ...], bits: int) -> tuple[float, ...]:
+    """GL's unsigned-integer to float mapping ``c / (2^b - 1)``."""
+    scale = float(2**bits - 1)
+    return tuple(v / scale for v in values)
+
+
+def check_integer_range(call: str, values: tuple[float, ...], kind: str) -> None:
+    """Reject integers that do not fit the GL type named by ``kind`` (b, s, i, ub, us, ui)."""
+    bits = SIGNED_BITS.get(kind) or UNSIGNED_BITS[kind]
+    low, high = (-(2 ** (bits - 1)), 2 ** (bits - 1) - 1) if kind in SIGNED_BITS else (0, 2**bits - 1)
+    for v in values:
+        if v != int(v) or not low <= v <= high:
+            raise ValueError(f"{call}: {v!r} is not a GL{kind} value (range {low}..{high})")
+
+
+# --- float state read back as integers -------------------------------------------------------
+# Mesa 22.3 converts in C: FLOAT_TO_INT for colors, normals and matrices, (GLint) truncation for
+# light positions and spot parameters, IROUND for shininess and color indexes. Out of range, the
+# x86 conversion instruction gives INT32_MIN; fixedgl reproduces that so queries agree exactly.
+
+
+def _to_int32(values: np.ndarray) -> np.ndarray:
+    out = np.full(values.shape, INT32_MIN, dtype=np.int64)
+    ok = np.isfinite(values) & (values > INT32_MIN - 1.0) & (values < INT32_MAX + 1.0)
+    out[ok] = np.trunc(values[ok]).astype(np.int64)
+    return out.astype(np.int32)
+
+
+def float_to_int_mapped(values: Any) -> np.ndarray:
+    """Colors and normals as integers: 1.0 maps to the largest int, -1.0 to ``-(2^31 - 1)``."""
+    return _to_int32(np.asarray(values, dtype=np.float64) * float(INT32_MAX))
+
+
+def float_to_int_truncated(values: Any) -> np.ndarray:
+    return _to_int32(np.asarray(values, dtype=np.float64))
+
+
+def float_to_int_rounded(values: Any) -> np.ndarray:
+    """Round half away from zero (Mesa's IROUND)."""
+    v = np.asarray(values, dtype=np.float64)
+    return _to_int32(np.where(v >= 0, v + 0.5, v - 0.5))

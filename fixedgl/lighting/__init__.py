@@ -1,0 +1,99 @@
+"""Per-vertex lighting: the float64 reference evaluator and the fast float32 one.
+
+:func:`light_arrays` is the front door (``fixedgl.light``): it validates the arrays, takes the
+vertices and normals to eye space in float64, resolves the material per face (color material),
+and hands the rest to the evaluator the precision names.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from fixedgl import constants as gl
+from fixedgl.lighting.eye_space import eye_normals, eye_positions
+from fixedgl.lighting.fast import PLAN_CACHE_STATS, plan_for
+from fixedgl.lighting.key import LightingKey, lighting_key
+from fixedgl.lighting.materials import face_material
+from fixedgl.lighting.reference import light_reference
+from fixedgl.lighting.result import Lit, clamp_color
+from fixedgl.state import MAX_LIGHTS
+
+if TYPE_CHECKING:
+    from fixedgl.context import Context
+
+PRECISIONS = ("float32", "float64")
+__all__ = ["Lit", "LightingKey", "PLAN_CACHE_STATS", "PRECISIONS", "light_arrays", "state_key"]
+
+
+def _array(name: str, value: Any, widths: tuple[int, ...], count: int | None) -> np.ndarray:
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"fixedgl.light: {name} must be an array of numbers, got {value!r}")
+    try:
+        array = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(f"fixedgl.light: {name} must be an array of numbers") from None
+    if array.ndim == 1 and count is not None and array.shape[0] in widths:
+        array = np.broadcast_to(array, (count, array.shape[0]))  # one value for every vertex
+    if array.ndim != 2 or array.shape[1] not in widths:
+        shapes = " or ".join(f"(N, {w})" for w in widths)
+        raise ValueError(f"fixedgl.light: {name} must have shape {shapes}, got {array.shape}")
+    if count is not None and array.shape[0] != count:
+        raise ValueError(f"fixedgl.light: {name} has {array.shape[0]} rows for {count} vertices")
+    return array
+
+
+def _homogeneous(vertices: np.ndarray) -> np.ndarray:
+    if vertices.shape[1] == 4:
+        return vertices
+    return np.concatenate([vertices, np.ones((len(vertices), 1))], axis=1)
+
+
+def _rgba(colors: np.ndarray) -> np.ndarray:
+    if colors.shape[1] == 4:
+        return colors
+    return np.concatenate([colors, np.ones((len(colors), 1))], axis=1)
+
+
+def enabled_lights(ctx: Context) -> list[int]:
+    return [i for i in range(MAX_LIGHTS) if ctx.enabled[gl.GL_LIGHT0 + i]]
+
+
+def state_key(ctx: Context) -> LightingKey:
+    """The lighting key of ``ctx``'s current state (what the fast evaluator specialises on)."""
+    return lighting_key(ctx.lighting, enabled_lights(ctx), ctx.enabled[gl.GL_COLOR_MATERIAL])
+
+
+def light_arrays(ctx: Context, vertices: Any, normals: Any = None, colors: Any = None, *,
+                 precision: str = "float32") -> Lit:
+    """Light object-space ``vertices`` (N, 3) or (N, 4) with ``ctx``'s state and modelview.
+
+    ``normals`` (N, 3) default to the current normal, ``colors`` (N, 3) or (N, 4) to the current
+    color; a single row applies to every vertex. ``precision`` is "float32" (the fast evaluator)
+    or "float64" (the reference). With lighting disabled the result is the clamped colors.
+    """
+    if precision not in PRECISIONS:
+        raise ValueError(f"fixedgl.light: precision must be one of {PRECISIONS}, got {precision!r}")
+    v = _homogeneous(_array("vertices", vertices, (3, 4), None))
+    count = len(v)
+    n = _array("normals", ctx.current.normal if normals is None else normals, (3,), count)
+    c = _rgba(_array("colors", ctx.current.color if colors is None else colors, (3, 4), count))
+    dtype = np.float32 if precision == "float32" else np.float64
+    if not ctx.enabled[gl.GL_LIGHTING]:
+        secondary = np.broadcast_to(np.asarray(ctx.current.secondary_color), (count, 4))
+        return Lit(clamp_color(c).astype(dtype), clamp_color(secondary).astype(dtype))
+
+    modelview = ctx.modelview
+    eye_vertex = eye_positions(modelview, v)
+    eye_normal = eye_normals(modelview, n, ctx.enabled[gl.GL_NORMALIZE], ctx.enabled[gl.GL_RESCALE_NORMAL])
+    lighting = ctx.lighting
+    tracking = lighting.color_material if ctx.enabled[gl.GL_COLOR_MATERIAL] else None
+    front = face_material(lighting.front, "front", tracking, c)
+    back = face_material(lighting.back, "back", tracking, c)
+    lights = enabled_lights(ctx)
+    if precision == "float64":
+        return light_reference([lighting.lights[i] for i in lights], lighting.model, front, back,
+                               eye_vertex, eye_normal)
+    key = lighting_key(lighting, lights, tracking is not None)
+    return plan_for(key).evaluate(lighting, front, back, eye_vertex, eye_normal)

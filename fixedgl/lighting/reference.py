@@ -1,0 +1,120 @@
+"""The lighting equation of GL 2.1 section 2.14.1, stated literally, in float64.
+
+Every term has a function named as the specification names it; arrays run over vertices.
+This is the evaluator the fast one is measured against: clarity over speed.
+
+    c_pri = e_cm + a_cm*a_cs
+          + sum_i att_i * spot_i * [ a_cm*a_cli + (n . VP_i) d_cm*d_cli + f_i (n . h_i)^s_rm s_cm*s_cli ]
+
+Where the equation is undefined (a light on the vertex with no constant attenuation, NaN
+inputs) the result is made finite: an infinite attenuation is the largest float, and the final
+clamp maps NaN to 0.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fixedgl.lighting.eye_space import safe_normalize
+from fixedgl.lighting.materials import FaceMaterial
+from fixedgl.lighting.result import Lit, clamp_color
+from fixedgl.state import LightModelState, LightState
+
+EYE_AT_INFINITY = np.array([0.0, 0.0, 1.0])  # the infinite viewer's direction, (0, 0, 1)
+LARGEST = np.finfo(np.float64).max
+
+
+def dot_clamped(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The spec's ``a (.) b = max(a . b, 0)``."""
+    return np.maximum(np.sum(a * b, axis=-1), 0.0)
+
+
+def vertex_to_light(light: LightState, vertex: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """``VP_i`` as a unit vector, and the distance ``d_i`` (None for a directional light).
+
+    A directional light's direction is its position; a positional light's position and the
+    vertex are both divided by their w.
+    """
+    position = np.asarray(light.position, dtype=np.float64)
+    if light.directional:
+        return safe_normalize(position[:3]) * np.ones_like(vertex[:, :3]), None
+    vp = position[:3] / position[3] - vertex[:, :3] / vertex[:, 3:4]
+    return safe_normalize(vp), np.sqrt(np.sum(vp * vp, axis=-1))
+
+
+def attenuation(light: LightState, distance: np.ndarray | None) -> np.ndarray | float:
+    """``att_i = 1 / (k0 + k1 d + k2 d^2)`` for a positional light, 1 for a directional one."""
+    if distance is None:
+        return 1.0
+    k0, k1, k2 = light.attenuation
+    denominator = k0 + k1 * distance + k2 * distance * distance
+    with np.errstate(divide="ignore"):
+        return np.minimum(1.0 / denominator, LARGEST)
+
+
+def spotlight(light: LightState, vp: np.ndarray) -> np.ndarray | float:
+    """``spot_i``: 1 with cutoff 180, else ``(-VP . s)^exponent`` inside the cone and 0 outside."""
+    if not light.is_spot:
+        return 1.0
+    s = safe_normalize(np.asarray(light.spot_direction, dtype=np.float64))
+    cosine = np.sum(-vp * s, axis=-1)
+    inside = cosine >= np.cos(np.radians(light.spot_cutoff))
+    return np.where(inside, np.power(np.maximum(cosine, 0.0), light.spot_exponent), 0.0)
+
+
+def half_vector(vp: np.ndarray, vertex: np.ndarray, local_viewer: bool) -> np.ndarray:
+    """``h_i = VP_i + VP_e``, normalized; ``VP_e`` is (0, 0, 1) for the infinite viewer, else the
+    unit vector from the vertex to the eye at the origin."""
+    to_eye = safe_normalize(-vertex[:, :3] / vertex[:, 3:4]) if local_viewer else EYE_AT_INFINITY
+    return safe_normalize(vp + to_eye)
+
+
+def ambient_term(light: LightState, m: FaceMaterial) -> np.ndarray:
+    """``a_cm * a_cli``."""
+    return m.ambient[..., :3] * np.asarray(light.ambient[:3])
+
+
+def diffuse_term(light: LightState, m: FaceMaterial, n: np.ndarray, vp: np.ndarray) -> np.ndarray:
+    """``(n (.) VP_i) d_cm * d_cli``."""
+    return dot_clamped(n, vp)[:, None] * m.diffuse[..., :3] * np.asarray(light.diffuse[:3])
+
+
+def specular_term(light: LightState, m: FaceMaterial, n: np.ndarray, vp: np.ndarray,
+                  h: np.ndarray) -> np.ndarray:
+    """``f_i (n (.) h_i)^s_rm s_cm * s_cli``, with ``f_i = 1`` only where ``n . VP_i > 0``.
+
+    ``0^0 = 1``: with shininess 0 the specular term is ``f_i s_cm * s_cli``.
+    """
+    f = np.sum(n * vp, axis=-1) > 0
+    power = np.power(dot_clamped(n, h), m.shininess)
+    return np.where(f, power, 0.0)[:, None] * m.specular[..., :3] * np.asarray(light.specular[:3])
+
+
+def lit_face(lights: list[LightState], model: LightModelState, m: FaceMaterial,
+             vertex: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Primary and secondary colors of one face, before clamping."""
+    count = len(vertex)
+    primary = np.zeros((count, 4))
+    secondary = np.zeros((count, 4))
+    primary[:, :3] = m.emission[..., :3] + m.ambient[..., :3] * np.asarray(model.ambient[:3])
+    for light in lights:
+        vp, distance = vertex_to_light(light, vertex)
+        scale = np.broadcast_to(attenuation(light, distance) * spotlight(light, vp), (count,))[:, None]
+        specular = specular_term(light, m, n, vp, half_vector(vp, vertex, model.local_viewer))
+        with np.errstate(invalid="ignore", over="ignore"):  # inf * 0 -> NaN -> clamped to 0
+            primary[:, :3] += scale * (ambient_term(light, m) + diffuse_term(light, m, n, vp))
+            (secondary if model.separate_specular else primary)[:, :3] += scale * specular
+    primary[:, 3] = m.diffuse[..., 3]  # alpha is the material's diffuse alpha
+    secondary[:, 3] = 1.0
+    return primary, secondary
+
+
+def light_reference(lights: list[LightState], model: LightModelState, front: FaceMaterial,
+                    back: FaceMaterial, vertex: np.ndarray, normal: np.ndarray) -> Lit:
+    """Light eye-space vertices (N, 4) with eye-space normals (N, 3) by the enabled ``lights``."""
+    primary, secondary = lit_face(lights, model, front, vertex, normal)
+    lit = Lit(clamp_color(primary), clamp_color(secondary))
+    if model.two_side:
+        back_primary, back_secondary = lit_face(lights, model, back, vertex, -normal)
+        lit.back_primary, lit.back_secondary = clamp_color(back_primary), clamp_color(back_secondary)
+    return lit

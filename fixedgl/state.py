@@ -1,0 +1,175 @@
+"""The GL state records that lighting reads, with the specification's defaults in one place.
+
+Each block is an immutable record (values as float64 tuples). An entry point replaces a record
+instead of editing it, so ``glPushAttrib`` saves references, the evaluator reads a consistent
+snapshot, and records can serve directly as cache keys. Defaults are GL 2.1 Table 2.10 / 6.x.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+from fixedgl import constants as gl
+
+Vec3 = tuple[float, float, float]
+Vec4 = tuple[float, float, float, float]
+
+MAX_LIGHTS = 8
+MAX_SHININESS = 128.0
+MAX_SPOT_EXPONENT = 128.0
+MAX_MODELVIEW_STACK_DEPTH = 32
+MAX_PROJECTION_STACK_DEPTH = 32
+MAX_TEXTURE_STACK_DEPTH = 10
+MAX_ATTRIB_STACK_DEPTH = 16
+
+BLACK: Vec4 = (0.0, 0.0, 0.0, 1.0)
+WHITE: Vec4 = (1.0, 1.0, 1.0, 1.0)
+
+
+@dataclass(frozen=True)
+class LightState:
+    """One light source. ``position`` and ``spot_direction`` are in eye coordinates."""
+
+    ambient: Vec4 = BLACK
+    diffuse: Vec4 = BLACK
+    specular: Vec4 = BLACK
+    position: Vec4 = (0.0, 0.0, 1.0, 0.0)
+    spot_direction: Vec3 = (0.0, 0.0, -1.0)
+    spot_exponent: float = 0.0
+    spot_cutoff: float = 180.0
+    constant_attenuation: float = 1.0
+    linear_attenuation: float = 0.0
+    quadratic_attenuation: float = 0.0
+
+    @property
+    def directional(self) -> bool:
+        return self.position[3] == 0.0
+
+    @property
+    def is_spot(self) -> bool:
+        return self.spot_cutoff != 180.0
+
+    @property
+    def attenuation(self) -> Vec3:
+        return (self.constant_attenuation, self.linear_attenuation, self.quadratic_attenuation)
+
+
+def default_light(index: int) -> LightState:
+    """LIGHT0 is white; the other lights have black diffuse and specular."""
+    return LightState(diffuse=WHITE, specular=WHITE) if index == 0 else LightState()
+
+
+@dataclass(frozen=True)
+class MaterialState:
+    """The material of one face."""
+
+    ambient: Vec4 = (0.2, 0.2, 0.2, 1.0)
+    diffuse: Vec4 = (0.8, 0.8, 0.8, 1.0)
+    specular: Vec4 = BLACK
+    emission: Vec4 = BLACK
+    shininess: float = 0.0
+    color_indexes: Vec3 = (0.0, 1.0, 1.0)
+
+
+@dataclass(frozen=True)
+class LightModelState:
+    ambient: Vec4 = (0.2, 0.2, 0.2, 1.0)
+    local_viewer: bool = False
+    two_side: bool = False
+    color_control: int = gl.GL_SINGLE_COLOR
+
+    @property
+    def separate_specular(self) -> bool:
+        return self.color_control == gl.GL_SEPARATE_SPECULAR_COLOR
+
+
+# Material terms ``glColorMaterial`` can make follow the current color, by mode.
+COLOR_MATERIAL_TERMS: dict[int, tuple[str, ...]] = {
+    gl.GL_AMBIENT: ("ambient",),
+    gl.GL_DIFFUSE: ("diffuse",),
+    gl.GL_SPECULAR: ("specular",),
+    gl.GL_EMISSION: ("emission",),
+    gl.GL_AMBIENT_AND_DIFFUSE: ("ambient", "diffuse"),
+}
+FACES: dict[int, tuple[str, ...]] = {
+    gl.GL_FRONT: ("front",),
+    gl.GL_BACK: ("back",),
+    gl.GL_FRONT_AND_BACK: ("front", "back"),
+}
+
+
+@dataclass(frozen=True)
+class ColorMaterialState:
+    face: int = gl.GL_FRONT_AND_BACK
+    mode: int = gl.GL_AMBIENT_AND_DIFFUSE
+
+    def tracked(self, face: str) -> tuple[str, ...]:
+        """The material terms of ``face`` ("front"/"back") that follow the current color."""
+        return COLOR_MATERIAL_TERMS[self.mode] if face in FACES[self.face] else ()
+
+
+@dataclass(frozen=True)
+class CurrentState:
+    """Current vertex attributes (GL_CURRENT_BIT)."""
+
+    color: Vec4 = WHITE
+    secondary_color: Vec4 = BLACK
+    normal: Vec3 = (0.0, 0.0, 1.0)
+    texture_coords: Vec4 = (0.0, 0.0, 0.0, 1.0)
+
+
+# Capabilities glEnable accepts and their initial values. Those not listed here are GL_INVALID_ENUM.
+CAPABILITIES: dict[int, bool] = {
+    cap: False
+    for cap in (
+        gl.GL_LIGHTING, gl.GL_COLOR_MATERIAL, gl.GL_NORMALIZE, gl.GL_RESCALE_NORMAL,
+        gl.GL_CULL_FACE, gl.GL_DEPTH_TEST, gl.GL_BLEND, gl.GL_ALPHA_TEST, gl.GL_SCISSOR_TEST,
+        gl.GL_STENCIL_TEST, gl.GL_FOG, gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_3D,
+        gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R,
+        gl.GL_TEXTURE_GEN_Q, gl.GL_LINE_SMOOTH, gl.GL_POINT_SMOOTH, gl.GL_POLYGON_SMOOTH,
+        gl.GL_LINE_STIPPLE, gl.GL_POLYGON_STIPPLE, gl.GL_POLYGON_OFFSET_FILL,
+        gl.GL_POLYGON_OFFSET_LINE, gl.GL_POLYGON_OFFSET_POINT, gl.GL_COLOR_LOGIC_OP,
+        gl.GL_INDEX_LOGIC_OP, gl.GL_AUTO_NORMAL, gl.GL_COLOR_SUM, gl.GL_POINT_SPRITE,
+        gl.GL_VERTEX_PROGRAM_POINT_SIZE, gl.GL_VERTEX_PROGRAM_TWO_SIDE,
+        gl.GL_SAMPLE_ALPHA_TO_COVERAGE, gl.GL_SAMPLE_ALPHA_TO_ONE, gl.GL_SAMPLE_COVERAGE,
+        gl.GL_MAP1_VERTEX_3, gl.GL_MAP1_VERTEX_4, gl.GL_MAP2_VERTEX_3, gl.GL_MAP2_VERTEX_4,
+        gl.GL_MAP1_NORMAL, gl.GL_MAP2_NORMAL, gl.GL_MAP1_COLOR_4, gl.GL_MAP2_COLOR_4,
+        *(gl.GL_LIGHT0 + i for i in range(MAX_LIGHTS)),
+        *(gl.GL_CLIP_PLANE0 + i for i in range(6)),
+    )
+} | {gl.GL_DITHER: True, gl.GL_MULTISAMPLE: True}
+
+LIGHTING_CAPABILITIES = frozenset(
+    {gl.GL_LIGHTING, gl.GL_COLOR_MATERIAL, *(gl.GL_LIGHT0 + i for i in range(MAX_LIGHTS))}
+)
+TRANSFORM_CAPABILITIES = frozenset(
+    {gl.GL_NORMALIZE, gl.GL_RESCALE_NORMAL, *(gl.GL_CLIP_PLANE0 + i for i in range(6))}
+)
+POLYGON_CAPABILITIES = frozenset(
+    {gl.GL_CULL_FACE, gl.GL_POLYGON_SMOOTH, gl.GL_POLYGON_STIPPLE, gl.GL_POLYGON_OFFSET_FILL,
+     gl.GL_POLYGON_OFFSET_LINE, gl.GL_POLYGON_OFFSET_POINT}
+)
+
+
+@dataclass(frozen=True)
+class PolygonState:
+    front_face: int = gl.GL_CCW
+    cull_face_mode: int = gl.GL_BACK
+
+
+@dataclass
+class LightingState:
+    """Everything the lighting equation reads, as one snapshot."""
+
+    lights: tuple[LightState, ...] = field(
+        default_factory=lambda: tuple(default_light(i) for i in range(MAX_LIGHTS)))
+    front: MaterialState = field(default_factory=MaterialState)
+    back: MaterialState = field(default_factory=MaterialState)
+    model: LightModelState = field(default_factory=LightModelState)
+    color_material: ColorMaterialState = field(default_factory=ColorMaterialState)
+    shade_model: int = gl.GL_SMOOTH
+
+    def replace_light(self, index: int, **changes: object) -> None:
+        lights = list(self.lights)
+        lights[index] = replace(lights[index], **changes)
+        self.lights = tuple(lights)
