@@ -19,18 +19,22 @@ SIGNED_BITS = {"b": 8, "s": 16, "i": 32}
 UNSIGNED_BITS = {"ub": 8, "us": 16, "ui": 32}
 
 
-def _reject_text(call: str, value: Any) -> None:
+def numeric_array(call: str, value: Any, expected: str = "numbers") -> np.ndarray:
+    """``value`` as a float64 array, or a TypeError naming ``call`` if it is not made of numbers."""
     if isinstance(value, (str, bytes, bytearray)):
-        raise TypeError(f"{call}: expected a number or a sequence of numbers, got {value!r}")
+        raise TypeError(f"{call}: expected {expected}, got {value!r}")
+    try:
+        array = np.asarray(value)
+        if array.dtype.kind not in "biuf":  # strings, None, objects: not numbers
+            raise TypeError
+        return array.astype(np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(f"{call}: expected {expected}, got {value!r}") from None
 
 
 def scalar(call: str, value: Any) -> float:
     """One number (a bool, int, float or 1-element array)."""
-    _reject_text(call, value)
-    try:
-        array = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise TypeError(f"{call}: expected a number, got {value!r}") from None
+    array = numeric_array(call, value, "a number")
     if array.size != 1:
         raise ValueError(f"{call}: expected one number, got {array.size} values")
     return float(array.reshape(()))
@@ -47,11 +51,7 @@ def vector(call: str, value: Any, count: int) -> tuple[float, ...]:
     As in C, where a pointer is read for as many values as the parameter has, longer sequences are
     accepted and only the first ``count`` values are read; shorter ones are an error.
     """
-    _reject_text(call, value)
-    try:
-        array = np.asarray(value, dtype=np.float64).reshape(-1)
-    except (TypeError, ValueError):
-        raise TypeError(f"{call}: expected {count} numbers, got {value!r}") from None
+    array = numeric_array(call, value, f"{count} numbers").reshape(-1)
     if array.size < count:
         raise ValueError(f"{call}: expected {count} value{'s' * (count > 1)}, got {array.size}")
     return tuple(float(v) for v in array[:count])
@@ -59,11 +59,7 @@ def vector(call: str, value: Any, count: int) -> tuple[float, ...]:
 
 def matrix(call: str, value: Any) -> np.ndarray:
     """A 4x4 matrix from 16 numbers in GL's column-major order, as a row-major float64 array."""
-    _reject_text(call, value)
-    try:
-        array = np.asarray(value, dtype=np.float64).reshape(-1)
-    except (TypeError, ValueError):
-        raise TypeError(f"{call}: expected 16 numbers, got {value!r}") from None
+    array = numeric_array(call, value, "16 numbers").reshape(-1)
     if array.size != 16:
         raise ValueError(f"{call}: expected 16 values (a 4x4 matrix), got {array.size}")
     return array.reshape(4, 4).T.copy()

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from fixedgl import constants as gl
+from fixedgl import convert
 from fixedgl.lighting.eye_space import eye_normals, eye_positions
 from fixedgl.lighting.fast import PLAN_CACHE_STATS, plan_for
 from fixedgl.lighting.key import LightingKey, lighting_key
@@ -28,12 +29,7 @@ __all__ = ["Lit", "LightingKey", "PLAN_CACHE_STATS", "PRECISIONS", "light_arrays
 
 
 def _array(name: str, value: Any, widths: tuple[int, ...], count: int | None) -> np.ndarray:
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"fixedgl.light: {name} must be an array of numbers, got {value!r}")
-    try:
-        array = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise TypeError(f"fixedgl.light: {name} must be an array of numbers") from None
+    array = convert.numeric_array(f"fixedgl.light: {name}", value, "an array of numbers")
     if array.ndim == 1 and count is not None and array.shape[0] in widths:
         array = np.broadcast_to(array, (count, array.shape[0]))  # one value for every vertex
     if array.ndim != 2 or array.shape[1] not in widths:
