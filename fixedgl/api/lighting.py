@@ -97,6 +97,16 @@ def _read(call: str, param: Param, params: Any, integer: bool) -> tuple[float, .
     return values
 
 
+# Exponents are stored as GL stores them, as float32: pow is discontinuous at exponent 0, so the
+# float32 evaluator and the float64 reference must see the same exponent (a denormal double
+# shininess would be 0 for one and not for the other).
+EXPONENTS = (gl.GL_SHININESS, gl.GL_SPOT_EXPONENT)
+
+
+def _as_stored(pname: int, value: float) -> float:
+    return float(np.float32(value)) if pname in EXPONENTS else value
+
+
 def _padded(call: str, param: Any) -> tuple[float, float, float, float]:
     """The scalar forms pass one value; like Mesa, the remaining components are zero."""
     return (convert.scalar(call, param), 0.0, 0.0, 0.0)
@@ -126,7 +136,7 @@ def _set_light(ctx: Context, call: str, light: int, pname: int, params: Any, int
         values = tuple(float(c) for c in modelview @ np.array(values))
     elif pname == gl.GL_SPOT_DIRECTION:
         values = tuple(float(c) for c in modelview[:3, :3] @ np.array(values))
-    ctx.lighting.replace_light(index, **{param.field: values if param.count > 1 else v})
+    ctx.lighting.replace_light(index, **{param.field: values if param.count > 1 else _as_stored(pname, v)})
     ctx.touch()
 
 
@@ -188,7 +198,7 @@ def _set_material(ctx: Context, call: str, face: int, pname: int, params: Any, i
     if pname == gl.GL_SHININESS and (values[0] < 0 or values[0] > MAX_SHININESS):
         raise invalid_value(f"shininess {values[0]} is outside [0, {MAX_SHININESS:g}]")
     fields = ("ambient", "diffuse") if pname == gl.GL_AMBIENT_AND_DIFFUSE else (param.field,)
-    new_value = values if param.count > 1 else values[0]
+    new_value = values if param.count > 1 else _as_stored(pname, values[0])
     for name in faces:
         # While GL_COLOR_MATERIAL is on, the terms it tracks ignore glMaterial.
         tracked = ctx.lighting.color_material.tracked(name) if ctx.enabled[gl.GL_COLOR_MATERIAL] else ()

@@ -6,9 +6,10 @@ material term multiplies once per vertex:
     c_pri = e_cm + a_cm*(a_cs + sum_i w_i a_cli) + d_cm*sum_i w_i (n . VP_i) d_cli
           + s_cm*sum_i w_i f_i (n . h_i)^s_rm s_cli,        w_i = att_i * spot_i
 
-Geometry (vertex-to-light vectors, distances) is formed in float64 from the float64 eye-space
-positions, so no cancellation happens in float32; the per-vertex products then run in float32.
-A directional light seen by the infinite viewer has a constant half vector, computed once.
+Geometry (vertex-to-light vectors, distances, half vectors) is formed in float64 from the
+float64 eye-space positions, so no cancellation happens in float32; dot products, powers and
+color products then run in float32. A directional light seen by the infinite viewer has a
+constant half vector, computed once.
 """
 
 from __future__ import annotations
@@ -79,7 +80,7 @@ class LightingPlan:
         count = len(vertex)
         n = normal.astype(F32)
         point = vertex[:, :3] / vertex[:, 3:4] if key.positional or key.local_viewer else None
-        to_eye = safe_normalize(-point).astype(F32) if key.local_viewer else None
+        to_eye = safe_normalize(-point) if key.local_viewer else None  # float64
         ambient = np.zeros(3, F32)
         faces = _Faces(count, key.two_side)
         materials = (front, back)
@@ -94,19 +95,19 @@ class LightingPlan:
                    materials: tuple[FaceMaterial, FaceMaterial]) -> np.ndarray:
         position = np.asarray(light.position, dtype=np.float64)
         if lk.directional:
-            vp = safe_normalize(position[:3]).astype(F32)
+            vp64 = safe_normalize(position[:3])
             distance = None
         else:
             offset = position[:3] / position[3] - point  # float64: no cancellation
-            distance_squared = np.einsum("ij,ij->i", offset, offset)
-            distance = np.sqrt(distance_squared)
-            vp = (offset / np.where(distance > 0, distance, 1.0)[:, None]).astype(F32)
+            distance = np.sqrt(np.einsum("ij,ij->i", offset, offset))
+            vp64 = offset / np.where(distance > 0, distance, 1.0)[:, None]
+        vp = vp64.astype(F32)
         weight = self._weight(lk, light, vp, distance)
         if lk.ambient:
             color = _rgb(light.ambient)
             ambient = ambient + (color if weight is None else weight[:, None] * color)
         n_dot_vp = _rowdot(n, vp)
-        n_dot_h = self._n_dot_h(lk, n, vp, to_eye) if lk.specular else None
+        n_dot_h = _rowdot(n, self._half_vector(vp64, to_eye)) if lk.specular else None
         for face, sign in enumerate(faces.signs):
             facing = n_dot_vp * F32(sign)
             if lk.diffuse:
@@ -137,12 +138,12 @@ class LightingPlan:
             weight = spot if weight is None else weight * spot
         return weight
 
-    def _n_dot_h(self, lk: LightKey, n: np.ndarray, vp: np.ndarray, to_eye: np.ndarray | None) -> np.ndarray:
-        if lk.directional and to_eye is None:  # constant half vector
-            h = safe_normalize(vp.astype(np.float64) + EYE_AT_INFINITY).astype(F32)
-        else:
-            h = safe_normalize(vp + (EYE_AT_INFINITY.astype(F32) if to_eye is None else to_eye))
-        return _rowdot(n, h)
+    @staticmethod
+    def _half_vector(vp64: np.ndarray, to_eye: np.ndarray | None) -> np.ndarray:
+        """``h_i`` in float32, formed in float64: ``VP + VP_e`` cancels when the light faces the
+        eye, and float32 would lose the direction there. Constant for a directional light seen
+        by the infinite viewer."""
+        return safe_normalize(vp64 + (EYE_AT_INFINITY if to_eye is None else to_eye)).astype(F32)
 
     @staticmethod
     def _specular_power(n_dot_vp: np.ndarray, n_dot_h: np.ndarray, shininess: float,
