@@ -1,0 +1,5 @@
+import sys
+
+from fixedgl.cli import main
+
+sys.exit(main())

@@ -1,0 +1,58 @@
+"""``python -m fixedgl``: command-line entry points."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+
+
+def _lecture(args: argparse.Namespace) -> int:
+    from fixedgl import demos
+
+    demos.lecture_state()
+    image = demos.render_sphere(args.size, args.precision)
+    reference = demos.render_sphere(args.size, "float64")
+    points, normals, _ = demos.sphere_pixels(args.size)
+    print("Lecture scene: light (0,-10,0,1) amb .1 diff .9 spec 1; red material, white specular,")
+    print("shininess 50, local viewer, one-sided. A unit sphere at (0,0,-3), lit per pixel.")
+    bottom = int(np.argmin(points[:, 1]))
+    import fixedgl
+
+    lit = fixedgl.light(points[[bottom]], normals[[bottom]], precision=args.precision)
+    print(f"lit color at the sphere's lowest visible point: {np.round(lit.primary[0], 4).tolist()}")
+    diff = np.abs(image.astype(int) - reference.astype(int)).max()
+    print(f"{args.precision} vs float64 reference: max pixel difference {diff}/255")
+    if args.out:
+        from PIL import Image
+
+        Image.fromarray(image).save(args.out)
+        print(f"wrote {args.out}")
+    else:
+        _print_ascii(image)
+    return 0
+
+
+def _print_ascii(image: np.ndarray, width: int = 48) -> None:
+    ramp = " .:-=+*#%@"
+    step = max(1, image.shape[0] // width)
+    luminance = image[::step * 2, ::step].mean(axis=-1) / 255
+    for row in luminance:
+        print("".join(ramp[min(int(v * len(ramp)), len(ramp) - 1)] for v in row))
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m fixedgl", description=__doc__)
+    commands = parser.add_subparsers(dest="command", required=True)
+    lecture = commands.add_parser("lecture", help="light the lecture's example scene and show it")
+    lecture.add_argument("--out", help="write the frame to this PNG (default: print ASCII art)")
+    lecture.add_argument("--size", type=int, default=256)
+    lecture.add_argument("--precision", choices=("float32", "float64"), default="float32")
+    lecture.set_defaults(run=_lecture)
+    args = parser.parse_args(argv)
+    return args.run(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
