@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 import fixedgl
-import fixedgl.GL as gl
+import fixedgl.GL as gl  # noqa: F401  (tests import gl from here too)
+from fixedgl.demos import lecture_state
 
 
 @pytest.fixture(autouse=True)
@@ -29,17 +30,8 @@ def unchecked():
 
 
 def lecture_scene() -> None:
-    """The course's example state: local light below the scene, red shiny material, local viewer."""
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, -10.0, 0.0, 1.0))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, (0.1, 0.1, 0.1, 1.0))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.9, 0.9, 0.9, 1.0))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (1.0, 0.0, 0.0, 1.0))
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
-    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 50.0)
-    gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, gl.GL_TRUE)
+    """The course's example state (the same one the lecture demo renders)."""
+    lecture_state()
 
 
 def unit(v) -> np.ndarray:

@@ -86,8 +86,9 @@ def test_bad_call_unchecked_records(ctx, unchecked, name, args, code):
 
 
 def test_glerror_is_pyopengls_class_when_available():
-    error_module = pytest.importorskip("OpenGL.error")
-    with pytest.raises(error_module.GLError):
+    from OpenGL.error import GLError as PyOpenGLError  # PyOpenGL is a dependency
+
+    with pytest.raises(PyOpenGLError):
         gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 100.0)
 
 
