@@ -1,0 +1,303 @@
+"""Per-vertex lit colors, real Mesa 22.3 (OSMesa feedback) against fixedgl, for random states.
+
+Mesa lights the states in a subprocess (``mesa_worker``); fixedgl lights the same states, applied
+by the same function (``lit_states.apply_state``), with ``fixedgl.light`` at both precisions.
+
+- Colors are compared per vertex as the largest RGBA difference, tolerance 2e-5 (Mesa's float32
+  pow errs by up to ~1.6e-5 at large exponents).
+- Vertices within 1e-4 (float64) of a discontinuity of the lit color are excluded and counted:
+  N.L = 0 for any light (the specular gate), the spot cone's edge, and N.H = 0 when
+  0 < shininess < 1 (an unbounded slope).
+- Known Mesa bug A (shininess 0 with an attenuated or spot light: specular att*NL^NL): those
+  states are compared against fixedgl float64 instead of Mesa, counted as "known divergence A",
+  and ``test_mesa_bug_a`` shows Mesa's value departs from the specification while fixedgl's does not.
+
+Run with ``-s`` to see the figures. ``FIXEDGL_COMPAT_LIGHTING_STATES`` changes the number of states
+(default 300, 16 vertices each).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pytest
+
+import fixedgl
+import fixedgl.GL as fgl
+
+from .lit_states import (
+    COLOR_MATERIAL_MODES,
+    ORTHO_EXTENT,
+    apply_state,
+    discontinuity_margins,
+    eye_space,
+    f32,
+    mesa_bug_a_applies,
+    random_states,
+    tracked_front_terms,
+)
+from .mesa_runner import MesaUnavailable, run_mesa
+
+SEED = 2236
+N_STATES = int(os.environ.get("FIXEDGL_COMPAT_LIGHTING_STATES", "300"))
+N_VERTICES = 16
+TOLERANCE = 2e-5
+MARGIN = 1e-4
+HARD_LIMIT = 1e-3
+REQUIRED_SHARE = 0.999
+PRECISIONS = ("float32", "float64")
+VIEWPORT = 4  # the worker's OSMesa buffer and viewport are 4x4
+
+
+def light_with_fixedgl(state: dict[str, Any]) -> dict[str, np.ndarray]:
+    """The (N, 4) primary colors fixedgl gives ``state``, per precision, in a fresh context."""
+    previous = fixedgl.current_context()
+    fixedgl.make_current(fixedgl.Context())
+    try:
+        apply_state(fgl, state)
+        return {p: np.asarray(fixedgl.light(state["vertices"], state["normals"], state["colors"],
+                                            precision=p).primary, dtype=np.float64)
+                for p in PRECISIONS}
+    finally:
+        fixedgl.make_current(None if previous is fixedgl.default_context() else previous)
+
+
+def mesa_or_skip(states: list[dict[str, Any]]) -> dict[str, Any]:
+    try:
+        return run_mesa(states)
+    except MesaUnavailable as exc:
+        pytest.skip(f"OSMesa is not usable here: {exc}")
+
+
+@dataclass
+class Comparison:
+    """Everything the tests look at, one row per vertex of every state."""
+
+    states: list[dict[str, Any]]
+    mesa_output: dict[str, Any]
+    mesa: np.ndarray  # (S, N, 4)
+    fixed: dict[str, np.ndarray]  # precision -> (S, N, 4)
+    excluded: np.ndarray  # (S, N) bool: near a discontinuity
+    exclusion_kinds: Counter = field(default_factory=Counter)
+    bug_a: np.ndarray = None  # (S,) bool
+
+    def error(self, precision: str, against: str = "mesa") -> np.ndarray:
+        """(S, N) largest RGBA difference of fixedgl ``precision`` from Mesa or fixedgl float64."""
+        reference = self.mesa if against == "mesa" else self.fixed["float64"]
+        return np.max(np.abs(self.fixed[precision] - reference), axis=-1)
+
+    @property
+    def versus_mesa(self) -> np.ndarray:
+        """(S, N) bool: compared with Mesa (not excluded, not in a known-divergence-A state)."""
+        return ~self.excluded & ~self.bug_a[:, None]
+
+    @property
+    def versus_float64(self) -> np.ndarray:
+        """(S, N) bool: known divergence A vertices, compared with fixedgl float64 instead."""
+        return ~self.excluded & self.bug_a[:, None]
+
+
+@pytest.fixture(scope="module")
+def comparison() -> Comparison:
+    states = random_states(SEED, N_STATES, N_VERTICES)
+    output = mesa_or_skip(states)
+    errors = [(i, r["error"]) for i, r in enumerate(output["results"]) if r["error"]]
+    assert not errors, f"Mesa failed on {len(errors)} states, first: {errors[0]}"
+    mesa = np.array([r["primary"] for r in output["results"]], dtype=np.float64)
+    lit = [light_with_fixedgl(s) for s in states]
+    fixed = {p: np.array([x[p] for x in lit]) for p in PRECISIONS}
+    kinds: Counter = Counter()
+    excluded = np.zeros(mesa.shape[:2], dtype=bool)
+    for i, state in enumerate(states):
+        for kind, margin in discontinuity_margins(state).items():
+            near = margin < MARGIN
+            kinds[kind] += int(np.count_nonzero(near & ~excluded[i]))  # first kind that excludes
+            excluded[i] |= near
+    bug_a = np.array([mesa_bug_a_applies(s) for s in states])
+    return Comparison(states, output, mesa, fixed, excluded, kinds, bug_a)
+
+
+def _worst(comparison: Comparison, precision: str, mask: np.ndarray, against: str = "mesa") -> str:
+    """A description of the worst vertex under ``mask``: enough to reproduce it."""
+    error = np.where(mask, comparison.error(precision, against), -1.0)
+    s, v = np.unravel_index(np.argmax(error), error.shape)
+    state = comparison.states[s]
+    one_vertex = dict(state, **{k: [state[k][v]] for k in ("vertices", "normals", "colors")})
+    return (f"state {s} vertex {v}: error {error[s, v]:.3g}\n"
+            f"  Mesa            {comparison.mesa[s, v].tolist()}\n"
+            f"  fixedgl float64 {comparison.fixed['float64'][s, v].tolist()}\n"
+            f"  fixedgl float32 {comparison.fixed['float32'][s, v].tolist()}\n"
+            f"  state (this vertex only): {json.dumps(one_vertex)}")
+
+
+# --- the harness itself ----------------------------------------------------------------------
+
+def test_feedback_returns_every_point_in_order(comparison: Comparison) -> None:
+    """Each state gives one feedback point per vertex, at the expected window position (so the
+    colors line up with the vertices), and Mesa is the expected one."""
+    assert "llvmpipe" in comparison.mesa_output["renderer"]
+    assert "Mesa" in comparison.mesa_output["version"]
+    for state, result in zip(comparison.states, comparison.mesa_output["results"], strict=True):
+        eye = eye_space(state)["vertices"]
+        ndc = eye * np.array([1.0, 1.0, -1.0]) / ORTHO_EXTENT
+        expected = np.column_stack([(ndc[:, :2] + 1) * VIEWPORT / 2, (ndc[:, 2] + 1) / 2])
+        np.testing.assert_allclose(np.array(result["window"]), expected, atol=1e-4)
+
+
+def test_random_states_cover_the_features(comparison: Comparison) -> None:
+    """The seeded states exercise every feature the comparison claims to cover."""
+    states = comparison.states
+    lights = [light for s in states for light in s["lights"]]
+    features = Counter()
+    for light in lights:
+        positional = light["position"][3] != 0
+        features["directional"] += not positional
+        features["positional"] += positional
+        features["positional w != 1"] += positional and light["position"][3] != 1
+        features["spot"] += light["spot_cutoff"] != 180
+        features["spot cutoff 90"] += light["spot_cutoff"] == 90
+        features["attenuated"] += positional and light["attenuation"] != [1.0, 0.0, 0.0]
+    for s in states:
+        features[f"{len(s['lights'])} lights"] += 1
+        features["local viewer"] += s["light_model"]["local_viewer"]
+        features["separate specular"] += s["light_model"]["color_control"] == "GL_SEPARATE_SPECULAR_COLOR"
+        features["shininess 0"] += s["material"]["shininess"] == 0
+        features["0 < shininess < 1"] += 0 < s["material"]["shininess"] < 1
+        features["color material off"] += s["color_material"] is None
+        if s["color_material"] is not None:
+            features[f"color material {s['color_material']['mode']}"] += 1
+            features["color material on, front untracked"] += not tracked_front_terms(s)
+        features["rigid draw modelview"] += _is_rigid(s["draw_modelview"])
+    print(f"\n[lit colors] coverage over {len(states)} states, {len(lights)} lights: {dict(sorted(features.items()))}")
+    required = ["directional", "positional", "positional w != 1", "spot", "spot cutoff 90", "attenuated",
+                "local viewer", "separate specular", "shininess 0", "0 < shininess < 1", "color material off",
+                "color material on, front untracked", "rigid draw modelview",
+                *(f"color material {mode}" for mode in COLOR_MATERIAL_MODES),
+                *(f"{n} lights" for n in range(1, 9))]
+    missing = [name for name in required if features[name] == 0]
+    assert not missing, f"the random states never exercise: {missing}"
+
+
+def _is_rigid(column_major: list[float]) -> bool:
+    m = np.asarray(column_major).reshape(4, 4).T[:3, :3]
+    return bool(np.allclose(m @ m.T, np.eye(3), atol=1e-5))
+
+
+def test_few_vertices_are_excluded(comparison: Comparison) -> None:
+    """The discontinuity margin must not hide a meaningful part of the comparison; and the
+    comparison must not be mostly clamped channels."""
+    total = comparison.excluded.size
+    excluded = int(comparison.excluded.sum())
+    compared = comparison.mesa[comparison.versus_mesa]
+    inside = float(np.mean((compared > 0) & (compared < 1)))
+    print(f"\n[lit colors] excluded {excluded} of {total} vertices within {MARGIN:g} of a discontinuity "
+          f"({dict(comparison.exclusion_kinds)}); {inside:.1%} of compared channels strictly inside (0, 1)")
+    assert excluded <= 0.05 * total
+    assert inside >= 0.5
+
+
+# --- fixedgl against Mesa ----------------------------------------------------------------------
+
+@pytest.mark.parametrize("precision", PRECISIONS)
+def test_fixedgl_matches_mesa(comparison: Comparison, precision: str) -> None:
+    mask = comparison.versus_mesa
+    error = comparison.error(precision)[mask]
+    share = float(np.mean(error <= TOLERANCE))
+    print(f"\n[lit colors] fixedgl {precision} vs Mesa: {error.size} vertices compared "
+          f"({len(comparison.states)} states x {N_VERTICES}), {int(comparison.excluded.sum())} excluded, "
+          f"{int(comparison.versus_float64.sum())} known divergence A; worst {error.max():.3g}, "
+          f"median {np.median(error):.3g}, 99.9th percentile {np.quantile(error, 0.999):.3g}, "
+          f"within {TOLERANCE:g}: {share:.4%}")
+    assert error.size > 0.5 * comparison.excluded.size
+    assert share >= REQUIRED_SHARE, _worst(comparison, precision, mask)
+    assert error.max() <= HARD_LIMIT, _worst(comparison, precision, mask)
+
+
+def test_known_divergence_a_states_match_fixedgl_float64(comparison: Comparison) -> None:
+    """States under Mesa bug A are compared with fixedgl float64; Mesa's departure is counted."""
+    mask = comparison.versus_float64
+    states = int(comparison.bug_a.sum())
+    error32 = comparison.error("float32", against="float64")[mask]
+    mesa_off = comparison.error("float64")[mask] > TOLERANCE
+    print(f"\n[lit colors] known divergence A: {states} states, {int(mask.sum())} vertices compared with "
+          f"fixedgl float64; Mesa departs by > {TOLERANCE:g} on {int(mesa_off.sum())} of them "
+          f"(worst {comparison.error('float64')[mask].max():.3g}); "
+          f"fixedgl float32 vs float64 worst {error32.max() if error32.size else 0:.3g}")
+    assert states > 0, "no random state hits Mesa bug A: the seed no longer exercises it"
+    assert np.all(error32 <= TOLERANCE), _worst(comparison, "float32", mask, against="float64")
+
+
+def test_fixedgl_float32_matches_float64(comparison: Comparison) -> None:
+    error = comparison.error("float32", against="float64")
+    compared = error[~comparison.excluded]
+    print(f"\n[lit colors] fixedgl float32 vs float64: worst {compared.max():.3g} over {compared.size} "
+          f"compared vertices (median {np.median(compared):.3g}); worst {error.max():.3g} over all "
+          f"{error.size} vertices, excluded ones included")
+    assert compared.max() <= TOLERANCE, _worst(comparison, "float32", ~comparison.excluded, against="float64")
+
+
+# --- Mesa bug A, shown on purpose ------------------------------------------------------------
+
+IDENTITY = [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0]
+BUG_A_N_DOT_L = np.array([0.05, 0.2, 0.35, 0.5, 0.65, 0.8, 0.95])
+
+
+def _specular_only_state(position: list[float], attenuation: list[float], cutoff: float) -> dict[str, Any]:
+    """One light, nothing but specular (light and material white), shininess 0, one vertex at the
+    origin per N.L value; the light is straight above (+z), so -VP is the spot axis (0, 0, -1)."""
+    count = len(BUG_A_N_DOT_L)
+    normals = np.column_stack([np.sqrt(1 - BUG_A_N_DOT_L**2), np.zeros(count), BUG_A_N_DOT_L])
+    black = [0.0, 0.0, 0.0, 1.0]
+    return {
+        "lights": [{"index": 0, "ambient": black, "diffuse": black, "specular": [1.0, 1.0, 1.0, 1.0],
+                    "position": f32(position), "spot_direction": [0.0, 0.0, -1.0], "spot_exponent": 0.0,
+                    "spot_cutoff": cutoff, "attenuation": f32(attenuation)}],
+        "light_model": {"ambient": black, "local_viewer": False, "two_side": False,
+                        "color_control": "GL_SINGLE_COLOR"},
+        "material": {"ambient": black, "diffuse": black, "specular": [1.0, 1.0, 1.0, 1.0],
+                     "emission": black, "shininess": 0.0},
+        "color_material": None, "normalize": True,
+        "light_modelview": IDENTITY, "draw_modelview": IDENTITY,
+        "vertices": [[0.0, 0.0, 0.0]] * count, "normals": f32(normals), "colors": [[1.0, 1.0, 1.0, 1.0]] * count,
+    }
+
+
+BUG_A_CASES = {
+    # name: (state, att * spot per the specification, whether bug A applies)
+    "attenuated positional": (_specular_only_state([0, 0, 2, 1], [1, 0.5, 0], 180.0), 0.5, True),
+    "directional spot": (_specular_only_state([0, 0, 1, 0], [1, 0, 0], 60.0), 1.0, True),
+    "positional spot, attenuated": (_specular_only_state([0, 0, 2, 1], [1, 0.25, 0.125], 45.0), 0.5, True),
+    "control: plain positional": (_specular_only_state([0, 0, 2, 1], [1, 0, 0], 180.0), 1.0, False),
+    "control: directional, attenuation ignored": (_specular_only_state([0, 0, 1, 0], [1, 0.5, 0], 180.0), 1.0,
+                                                  False),
+}
+
+
+def test_mesa_bug_a() -> None:
+    """GL 2.1 2.14.1 with s_rm = 0: the specular term is att*spot*f_i*s_cm*s_cli (0^0 = 1), here
+    att*spot for every vertex since N.L > 0. Mesa 22.3 gives att*spot*NL^NL when the light is
+    attenuated or a spot light; fixedgl follows the specification."""
+    states = [case[0] for case in BUG_A_CASES.values()]
+    output = mesa_or_skip(states)
+    print()
+    for (name, (state, weight, applies)), result in zip(BUG_A_CASES.items(), output["results"], strict=True):
+        assert result["error"] is None, result["error"]
+        assert mesa_bug_a_applies(state) == applies
+        mesa = np.array(result["primary"])[:, 0]
+        spec = np.full(len(BUG_A_N_DOT_L), weight)
+        n_dot_l = np.asarray(state["normals"])[:, 2]
+        fixed = light_with_fixedgl(state)
+        print(f"[lit colors] bug A, {name}: spec {spec[0]:g}, Mesa {np.round(mesa, 5).tolist()}, "
+              f"fixedgl float32 {np.round(fixed['float32'][:, 0], 5).tolist()}")
+        for precision in PRECISIONS:
+            np.testing.assert_allclose(fixed[precision][:, :3], spec[:, None] * np.ones(3), atol=TOLERANCE)
+        if applies:
+            assert np.all(np.abs(mesa - spec) > 0.02), "Mesa no longer shows bug A"
+            np.testing.assert_allclose(mesa, weight * n_dot_l**n_dot_l, atol=1e-4)
+        else:
+            np.testing.assert_allclose(mesa, spec, atol=TOLERANCE)
