@@ -98,22 +98,33 @@ def check_integer_range(call: str, values: tuple[float, ...], kind: str) -> None
 
 
 def _to_int32(values: np.ndarray) -> np.ndarray:
+    """Truncate to int32, Mesa-style; ``values`` were computed from the float32 state."""
     out = np.full(values.shape, INT32_MIN, dtype=np.int64)
     ok = np.isfinite(values) & (values > INT32_MIN - 1.0) & (values < INT32_MAX + 1.0)
     out[ok] = np.trunc(values[ok]).astype(np.int64)
     return out.astype(np.int32)
 
 
+def _as_gl_float(values: Any) -> np.ndarray:
+    """The value GL holds: Mesa stores this state as float32, and converts from that."""
+    return np.asarray(values, dtype=np.float64).astype(np.float32).astype(np.float64)
+
+
+def as_gl_float(value: float) -> float:
+    """One parameter as GL receives it (float32): range checks are made on this value."""
+    return float(np.float32(value))
+
+
 def float_to_int_mapped(values: Any) -> np.ndarray:
     """Colors and normals as integers: 1.0 maps to the largest int, -1.0 to ``-(2^31 - 1)``."""
-    return _to_int32(np.asarray(values, dtype=np.float64) * float(INT32_MAX))
+    return _to_int32(_as_gl_float(values) * float(INT32_MAX))
 
 
 def float_to_int_truncated(values: Any) -> np.ndarray:
-    return _to_int32(np.asarray(values, dtype=np.float64))
+    return _to_int32(_as_gl_float(values))
 
 
 def float_to_int_rounded(values: Any) -> np.ndarray:
     """Round half away from zero (Mesa's IROUND)."""
-    v = np.asarray(values, dtype=np.float64)
+    v = _as_gl_float(values)
     return _to_int32(np.where(v >= 0, v + 0.5, v - 0.5))

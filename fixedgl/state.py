@@ -15,6 +15,7 @@ Vec3 = tuple[float, float, float]
 Vec4 = tuple[float, float, float, float]
 
 MAX_LIGHTS = 8
+MAX_CLIP_PLANES = 8  # Mesa 22.3's value
 MAX_SHININESS = 128.0
 MAX_SPOT_EXPONENT = 128.0
 MAX_MODELVIEW_STACK_DEPTH = 32
@@ -135,7 +136,7 @@ CAPABILITIES: dict[int, bool] = {
         gl.GL_MAP1_VERTEX_3, gl.GL_MAP1_VERTEX_4, gl.GL_MAP2_VERTEX_3, gl.GL_MAP2_VERTEX_4,
         gl.GL_MAP1_NORMAL, gl.GL_MAP2_NORMAL, gl.GL_MAP1_COLOR_4, gl.GL_MAP2_COLOR_4,
         *(gl.GL_LIGHT0 + i for i in range(MAX_LIGHTS)),
-        *(gl.GL_CLIP_PLANE0 + i for i in range(6)),
+        *(gl.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES)),
     )
 } | {gl.GL_DITHER: True, gl.GL_MULTISAMPLE: True}
 
@@ -143,7 +144,7 @@ LIGHTING_CAPABILITIES = frozenset(
     {gl.GL_LIGHTING, gl.GL_COLOR_MATERIAL, *(gl.GL_LIGHT0 + i for i in range(MAX_LIGHTS))}
 )
 TRANSFORM_CAPABILITIES = frozenset(
-    {gl.GL_NORMALIZE, gl.GL_RESCALE_NORMAL, *(gl.GL_CLIP_PLANE0 + i for i in range(6))}
+    {gl.GL_NORMALIZE, gl.GL_RESCALE_NORMAL, *(gl.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES))}
 )
 POLYGON_CAPABILITIES = frozenset(
     {gl.GL_CULL_FACE, gl.GL_POLYGON_SMOOTH, gl.GL_POLYGON_STIPPLE, gl.GL_POLYGON_OFFSET_FILL,

@@ -97,7 +97,8 @@ def random_light(rng: np.random.Generator, index: int, brightness: float) -> dic
         position = [*(rng.uniform(-5.0, 5.0, 3) * w), w]
     if rng.random() < 0.4:  # a spot light
         cutoff = 90.0 if rng.random() < 0.1 else rng.uniform(0.0, 90.0)
-        exponent = 0.0 if rng.random() < 0.15 else (rng.uniform(0, 8) if rng.random() < 0.5 else rng.uniform(0, 128))
+        u = rng.random()
+        exponent = 0.0 if u < 0.15 else rng.uniform(0.0, 8.0) if u < 0.55 else rng.uniform(0.0, 128.0)
     else:
         cutoff, exponent = 180.0, rng.uniform(0.0, 128.0)
     direction = _unit_vector(rng) * rng.uniform(0.2, 4.0)  # GL normalizes the spot direction

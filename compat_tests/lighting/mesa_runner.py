@@ -70,7 +70,8 @@ def run_mesa(states: list[dict[str, Any]], timeout: float | None = None, workers
             "results": [result for output in outputs for result in output["results"]]}
 
 
-def _collect(process: subprocess.Popen, sink: Path, count: int, deadline: float, timeout: float) -> dict[str, Any]:
+def _collect(process: subprocess.Popen, sink: Path, count: int, deadline: float,
+             timeout: float) -> dict[str, Any]:
     try:
         _, stderr = process.communicate(timeout=max(deadline - time.monotonic(), 0.1))
     except subprocess.TimeoutExpired as exc:

@@ -27,10 +27,9 @@ import OpenGL  # noqa: E402
 
 OpenGL.ERROR_CHECKING = False  # before OpenGL.GL is imported; errors are read with glGetError
 
+from lit_states import apply_state  # noqa: E402  (this script's directory is on sys.path)
 from OpenGL import GL, arrays, osmesa  # noqa: E402
 from OpenGL.raw.GL.VERSION import GL_1_0 as raw  # noqa: E402
-
-from lit_states import apply_state  # noqa: E402  (this script's directory is on sys.path)
 
 VALUES_PER_POINT = 8  # GL_POINT_TOKEN, x, y, z, r, g, b, a
 
@@ -63,7 +62,8 @@ def draw_feedback(state: dict) -> dict:
                 "error": f"feedback returned {written} values for {count} points (clipped or overflow)"}
     points = [values[i:i + VALUES_PER_POINT] for i in range(0, written, VALUES_PER_POINT)]
     if any(int(p[0]) != int(GL.GL_POINT_TOKEN) for p in points):
-        return {"primary": None, "window": None, "error": "feedback buffer holds a token other than GL_POINT_TOKEN"}
+        return {"primary": None, "window": None,
+                "error": "feedback buffer holds a token other than GL_POINT_TOKEN"}
     return {"primary": [p[4:8] for p in points], "window": [p[1:4] for p in points], "error": None}
 
 

@@ -40,6 +40,7 @@ from .lit_states import (
     mesa_bug_a_applies,
     random_states,
     tracked_front_terms,
+    vertex_to_light,
 )
 from .mesa_runner import MesaUnavailable, run_mesa
 
@@ -83,8 +84,8 @@ class Comparison:
     mesa: np.ndarray  # (S, N, 4)
     fixed: dict[str, np.ndarray]  # precision -> (S, N, 4)
     excluded: np.ndarray  # (S, N) bool: near a discontinuity
-    exclusion_kinds: Counter = field(default_factory=Counter)
-    bug_a: np.ndarray = None  # (S,) bool
+    bug_a: np.ndarray  # (S,) bool: the state is under known Mesa bug A
+    exclusion_kinds: Counter = field(default_factory=Counter)  # which discontinuity excluded them
 
     def error(self, precision: str, against: str = "mesa") -> np.ndarray:
         """(S, N) largest RGBA difference of fixedgl ``precision`` from Mesa or fixedgl float64."""
@@ -119,7 +120,7 @@ def comparison() -> Comparison:
             kinds[kind] += int(np.count_nonzero(near & ~excluded[i]))  # first kind that excludes
             excluded[i] |= near
     bug_a = np.array([mesa_bug_a_applies(s) for s in states])
-    return Comparison(states, output, mesa, fixed, excluded, kinds, bug_a)
+    return Comparison(states, output, mesa, fixed, excluded, bug_a, kinds)
 
 
 def _worst(comparison: Comparison, precision: str, mask: np.ndarray, against: str = "mesa") -> str:
@@ -149,6 +150,24 @@ def test_feedback_returns_every_point_in_order(comparison: Comparison) -> None:
         np.testing.assert_allclose(np.array(result["window"]), expected, atol=1e-4)
 
 
+def _is_rigid(column_major: list[float]) -> bool:
+    m = np.asarray(column_major).reshape(4, 4).T[:3, :3]
+    return bool(np.allclose(m @ m.T, np.eye(3), atol=1e-5))
+
+
+def _inside_spot_cones(state: dict[str, Any]) -> tuple[int, int]:
+    """(vertex-light pairs inside a spot light's cone, vertex-light pairs of spot lights)."""
+    eye = eye_space(state)
+    inside = pairs = 0
+    for light, eye_light in zip(state["lights"], eye["lights"], strict=True):
+        if light["spot_cutoff"] != 180.0:
+            vp, _ = vertex_to_light(eye["vertices"], eye_light["position"])
+            cosine = -vp @ eye_light["spot_direction"]
+            inside += int(np.sum(cosine >= np.cos(np.radians(light["spot_cutoff"]))))
+            pairs += len(vp)
+    return inside, pairs
+
+
 def test_random_states_cover_the_features(comparison: Comparison) -> None:
     """The seeded states exercise every feature the comparison claims to cover."""
     states = comparison.states
@@ -173,7 +192,11 @@ def test_random_states_cover_the_features(comparison: Comparison) -> None:
             features[f"color material {s['color_material']['mode']}"] += 1
             features["color material on, front untracked"] += not tracked_front_terms(s)
         features["rigid draw modelview"] += _is_rigid(s["draw_modelview"])
-    print(f"\n[lit colors] coverage over {len(states)} states, {len(lights)} lights: {dict(sorted(features.items()))}")
+        inside, pairs = _inside_spot_cones(s)
+        features["vertex-spot pairs"] += pairs
+        features["vertex-spot pairs inside the cone"] += inside
+    print(f"\n[lit colors] coverage over {len(states)} states, {len(lights)} lights: "
+          f"{dict(sorted(features.items()))}")
     required = ["directional", "positional", "positional w != 1", "spot", "spot cutoff 90", "attenuated",
                 "local viewer", "separate specular", "shininess 0", "0 < shininess < 1", "color material off",
                 "color material on, front untracked", "rigid draw modelview",
@@ -181,11 +204,7 @@ def test_random_states_cover_the_features(comparison: Comparison) -> None:
                 *(f"{n} lights" for n in range(1, 9))]
     missing = [name for name in required if features[name] == 0]
     assert not missing, f"the random states never exercise: {missing}"
-
-
-def _is_rigid(column_major: list[float]) -> bool:
-    m = np.asarray(column_major).reshape(4, 4).T[:3, :3]
-    return bool(np.allclose(m @ m.T, np.eye(3), atol=1e-5))
+    assert features["vertex-spot pairs inside the cone"] >= 0.2 * features["vertex-spot pairs"]
 
 
 def test_few_vertices_are_excluded(comparison: Comparison) -> None:
@@ -263,7 +282,8 @@ def _specular_only_state(position: list[float], attenuation: list[float], cutoff
                      "emission": black, "shininess": 0.0},
         "color_material": None, "normalize": True,
         "light_modelview": IDENTITY, "draw_modelview": IDENTITY,
-        "vertices": [[0.0, 0.0, 0.0]] * count, "normals": f32(normals), "colors": [[1.0, 1.0, 1.0, 1.0]] * count,
+        "vertices": [[0.0, 0.0, 0.0]] * count, "normals": f32(normals),
+        "colors": [[1.0, 1.0, 1.0, 1.0]] * count,
     }
 
 
@@ -301,3 +321,50 @@ def test_mesa_bug_a() -> None:
             np.testing.assert_allclose(mesa, weight * n_dot_l**n_dot_l, atol=1e-4)
         else:
             np.testing.assert_allclose(mesa, spec, atol=TOLERANCE)
+
+
+# --- found by this harness outside the random states' scope (GL_NORMALIZE off) -----------------
+
+def _overflow_state(scale: float, shininess: float, material_specular: list[float],
+                    cutoff: float) -> dict[str, Any]:
+    """GL_NORMALIZE off under glScalef(scale): the eye-space normal has length 1/scale, N.H = 1/scale
+    and (N.H)^shininess exceeds the float range. One directional light straight above, white
+    specular only; material emission 0.5. With cutoff 10 the spot axis points away from the
+    vertex, so spot = 0 and the specular term is 0 * (huge) = 0 (GL 2.1 2.1.1: x * 0 = 0)."""
+    state = _specular_only_state([0, 0, 1, 0], [1, 0, 0], cutoff)
+    state["lights"][0]["spot_direction"] = [0.0, 0.0, 1.0] if cutoff != 180.0 else [0.0, 0.0, -1.0]
+    state["material"].update(specular=material_specular, emission=[0.5, 0.5, 0.5, 1.0], shininess=shininess)
+    state.update(normalize=False, vertices=[[0.0, 0.0, 0.0]], normals=[[0.0, 0.0, 1.0]],
+                 colors=[[1.0, 1.0, 1.0, 1.0]])
+    state["draw_modelview"] = f32([scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, 1.0])
+    return state
+
+
+OVERFLOW_CASES = {
+    # name: (state, the specification's color); float32 overflows beyond 3.4e38, float64 beyond 1.8e308
+    "spot excludes the vertex, 4^100": (_overflow_state(0.25, 100.0, [1.0, 1.0, 1.0, 1.0], 10.0),
+                                        [0.5, 0.5, 0.5]),
+    "material specular (1, 0, 0), 4^100": (_overflow_state(0.25, 100.0, [1.0, 0.0, 0.0, 1.0], 180.0),
+                                           [1.0, 0.5, 0.5]),
+    "spot excludes the vertex, 500^128": (_overflow_state(0.002, 128.0, [1.0, 1.0, 1.0, 1.0], 10.0),
+                                          [0.5, 0.5, 0.5]),
+}
+
+
+OVERFLOW_REASON = ("fixedgl: (N.H)^s overflows to inf, then inf * 0 = NaN, which clamp_color maps to 0: "
+                   "black instead of the emission (lighting/fast.py LightingPlan._specular_power and "
+                   "_add_light; float64 too at larger N.H, lighting/reference.py specular_term)")
+
+
+@pytest.mark.xfail(reason=OVERFLOW_REASON, strict=False)
+@pytest.mark.parametrize("name", list(OVERFLOW_CASES))
+def test_specular_overflow_times_zero(name: str) -> None:
+    """A huge specular power multiplied by a zero spot factor or a zero color channel contributes 0.
+    Mesa 22.3 gives NaN there, which llvmpipe clamps to 1 (white); fixedgl should give the
+    specification's value (reachable in ordinary programs: glScalef without GL_NORMALIZE)."""
+    state, expected = OVERFLOW_CASES[name]
+    fixed = light_with_fixedgl(state)
+    print(f"\n[lit colors] overflow, {name}: spec {expected}, float64 {fixed['float64'][0, :3].tolist()}, "
+          f"float32 {fixed['float32'][0, :3].tolist()}")
+    for precision in PRECISIONS:
+        np.testing.assert_allclose(fixed[precision][0, :3], expected, atol=TOLERANCE, err_msg=precision)

@@ -37,7 +37,10 @@ def _enables(caps: frozenset[int] | None) -> tuple[Callable[[Context], Any], Cal
         return {cap: on for cap, on in ctx.enabled.items() if caps is None or cap in caps}
 
     def restore(ctx: Context, saved: dict[int, bool]) -> None:
+        was_tracking = ctx.enabled[gl.GL_COLOR_MATERIAL]
         ctx.enabled.update(saved)
+        if ctx.enabled[gl.GL_COLOR_MATERIAL] and not was_tracking:
+            ctx.apply_color_material()  # re-enabling copies the current color, as glEnable does
 
     return save, restore
 

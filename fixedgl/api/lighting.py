@@ -124,7 +124,7 @@ def _set_light(ctx: Context, call: str, light: int, pname: int, params: Any, int
     index = _light_index(light)
     param = _lookup(LIGHT_PARAMS, pname, "light")
     values = _read(call, param, params, integer)
-    v = values[0]
+    v = convert.as_gl_float(values[0])  # validated as the float32 GL receives
     if pname == gl.GL_SPOT_EXPONENT and (v < 0 or v > MAX_SPOT_EXPONENT):
         raise invalid_value(f"spot exponent {v} is outside [0, {MAX_SPOT_EXPONENT:g}]")
     if pname == gl.GL_SPOT_CUTOFF and (v < 0 or v > 90) and v != 180:
@@ -195,7 +195,8 @@ def _set_material(ctx: Context, call: str, face: int, pname: int, params: Any, i
     faces = _faces(face)
     param = _lookup(MATERIAL_SET_PARAMS, pname, "material")
     values = _read(call, param, params, integer)
-    if pname == gl.GL_SHININESS and (values[0] < 0 or values[0] > MAX_SHININESS):
+    shininess = convert.as_gl_float(values[0])
+    if pname == gl.GL_SHININESS and (shininess < 0 or shininess > MAX_SHININESS):
         raise invalid_value(f"shininess {values[0]} is outside [0, {MAX_SHININESS:g}]")
     fields = ("ambient", "diffuse") if pname == gl.GL_AMBIENT_AND_DIFFUSE else (param.field,)
     new_value = values if param.count > 1 else _as_stored(pname, values[0])

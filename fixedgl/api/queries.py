@@ -21,6 +21,7 @@ from fixedgl.errors import invalid_enum
 from fixedgl.state import (
     CAPABILITIES,
     MAX_ATTRIB_STACK_DEPTH,
+    MAX_CLIP_PLANES,
     MAX_LIGHTS,
     MAX_MODELVIEW_STACK_DEPTH,
     MAX_PROJECTION_STACK_DEPTH,
@@ -75,7 +76,7 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     gl.GL_MAX_TEXTURE_STACK_DEPTH: (lambda c: MAX_TEXTURE_STACK_DEPTH, "exact"),
     gl.GL_MAX_ATTRIB_STACK_DEPTH: (lambda c: MAX_ATTRIB_STACK_DEPTH, "exact"),
     gl.GL_MAX_LIGHTS: (lambda c: MAX_LIGHTS, "exact"),
-    gl.GL_MAX_CLIP_PLANES: (lambda c: 6, "exact"),
+    gl.GL_MAX_CLIP_PLANES: (lambda c: MAX_CLIP_PLANES, "exact"),
 } | {cap: ((lambda c, cap=cap: c.enabled[cap]), "exact") for cap in CAPABILITIES}
 
 
