@@ -16,11 +16,7 @@ from compat_tests.scenes import load_all
 SCENES = load_all()
 
 # Disagreements where fixedgl is wrong and not yet fixed: strict xfail, so a fix is noticed.
-FIXEDGL_OPEN_BUGS = {
-    "attrib-pop_lighting_with_color_material":
-        "fixedgl bug, open: glPopAttrib(GL_LIGHTING_BIT) with GL_COLOR_MATERIAL on restores the saved "
-        "material; Mesa re-applies the current color to the tracked terms",
-}
+FIXEDGL_OPEN_BUGS: dict[str, str] = {}
 
 
 def _param(scene: Scene) -> object:

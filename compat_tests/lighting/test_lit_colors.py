@@ -68,11 +68,12 @@ def light_with_fixedgl(state: dict[str, Any]) -> dict[str, np.ndarray]:
         fixedgl.make_current(None if previous is fixedgl.default_context() else previous)
 
 
-def mesa_or_skip(states: list[dict[str, Any]]) -> dict[str, Any]:
+def mesa_results(states: list[dict[str, Any]]) -> dict[str, Any]:
+    """Mesa's output; without a working OSMesa this fails (CI installs it: compat tests never skip)."""
     try:
         return run_mesa(states)
     except MesaUnavailable as exc:
-        pytest.skip(f"OSMesa is not usable here: {exc}")
+        pytest.fail(f"OSMesa is not usable here (apt-get install -y libosmesa6): {exc}")
 
 
 @dataclass
@@ -106,7 +107,7 @@ class Comparison:
 @pytest.fixture(scope="module")
 def comparison() -> Comparison:
     states = random_states(SEED, N_STATES, N_VERTICES)
-    output = mesa_or_skip(states)
+    output = mesa_results(states)
     errors = [(i, r["error"]) for i, r in enumerate(output["results"]) if r["error"]]
     assert not errors, f"Mesa failed on {len(errors)} states, first: {errors[0]}"
     mesa = np.array([r["primary"] for r in output["results"]], dtype=np.float64)
@@ -303,7 +304,7 @@ def test_mesa_bug_a() -> None:
     att*spot for every vertex since N.L > 0. Mesa 22.3 gives att*spot*NL^NL when the light is
     attenuated or a spot light; fixedgl follows the specification."""
     states = [case[0] for case in BUG_A_CASES.values()]
-    output = mesa_or_skip(states)
+    output = mesa_results(states)
     print()
     for (name, (state, weight, applies)), result in zip(BUG_A_CASES.items(), output["results"], strict=True):
         assert result["error"] is None, result["error"]

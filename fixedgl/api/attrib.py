@@ -48,9 +48,11 @@ def _enables(caps: frozenset[int] | None) -> tuple[Callable[[Context], Any], Cal
 def _with_enables(caps: frozenset[int], save: Callable[[Context], Any],
                   restore: Callable[[Context, Any], None]) -> AttribGroup:
     save_enables, restore_enables = _enables(caps)
+    # Enables first, as Mesa pops them: re-enabling GL_COLOR_MATERIAL copies the current color,
+    # and the group's saved state restored after it has the last word.
     return AttribGroup(
         save=lambda ctx: (save(ctx), save_enables(ctx)),
-        restore=lambda ctx, saved: (restore(ctx, saved[0]), restore_enables(ctx, saved[1])),
+        restore=lambda ctx, saved: (restore_enables(ctx, saved[1]), restore(ctx, saved[0])),
     )
 
 
