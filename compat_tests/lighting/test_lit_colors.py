@@ -352,12 +352,6 @@ OVERFLOW_CASES = {
 }
 
 
-OVERFLOW_REASON = ("fixedgl: (N.H)^s overflows to inf, then inf * 0 = NaN, which clamp_color maps to 0: "
-                   "black instead of the emission (lighting/fast.py LightingPlan._specular_power and "
-                   "_add_light; float64 too at larger N.H, lighting/reference.py specular_term)")
-
-
-@pytest.mark.xfail(reason=OVERFLOW_REASON, strict=False)
 @pytest.mark.parametrize("name", list(OVERFLOW_CASES))
 def test_specular_overflow_times_zero(name: str) -> None:
     """A huge specular power multiplied by a zero spot factor or a zero color channel contributes 0.

@@ -21,11 +21,11 @@ import numpy as np
 from fixedgl.lighting.eye_space import safe_normalize
 from fixedgl.lighting.key import LightingKey, LightKey
 from fixedgl.lighting.materials import FaceMaterial
-from fixedgl.lighting.result import Lit, clamp_color
+from fixedgl.lighting.result import CONTRIBUTION_LIMIT, Lit, clamp_color
 from fixedgl.state import LightingState, LightState
 
 F32 = np.float32
-LARGEST = np.finfo(np.float32).max
+LIMIT = F32(CONTRIBUTION_LIMIT)
 EYE_AT_INFINITY = np.array([0.0, 0.0, 1.0])
 
 
@@ -102,7 +102,7 @@ class LightingPlan:
             distance = np.sqrt(np.einsum("ij,ij->i", offset, offset))
             vp64 = offset / np.where(distance > 0, distance, 1.0)[:, None]
         vp = vp64.astype(F32)
-        weight = self._weight(lk, light, vp, distance)
+        weight = self._weight(lk, light, vp64, distance)
         if lk.ambient:
             color = _rgb(light.ambient)
             ambient = ambient + (color if weight is None else weight[:, None] * color)
@@ -111,30 +111,32 @@ class LightingPlan:
         for face, sign in enumerate(faces.signs):
             facing = n_dot_vp * F32(sign)
             if lk.diffuse:
-                w = np.maximum(facing, F32(0))
-                w = w if weight is None else w * weight
+                w = np.maximum(facing, F32(0))  # > 1 for an unnormalized normal
+                w = np.minimum(w if weight is None else w * weight, LIMIT)
                 faces.diffuse[face] += w[:, None] * _rgb(light.diffuse)
             if lk.specular:
                 s = self._specular_power(facing, n_dot_h * F32(sign), materials[face].shininess,
                                          self.key.shininess_zero[face])
-                s = s if weight is None else s * weight
+                s = s if weight is None else np.minimum(s * weight, LIMIT)
                 faces.specular[face] += s[:, None] * _rgb(light.specular)
         return ambient
 
     @staticmethod
-    def _weight(lk: LightKey, light: LightState, vp: np.ndarray,
+    def _weight(lk: LightKey, light: LightState, vp64: np.ndarray,
                 distance: np.ndarray | None) -> np.ndarray | None:
         """``att_i * spot_i`` per vertex, or None when it is 1 everywhere."""
         weight = None
         if lk.attenuated:
             k0, k1, k2 = light.attenuation
             denominator = (k0 + k1 * distance + k2 * distance * distance).astype(F32)
-            weight = np.minimum(F32(1) / denominator, LARGEST)
+            weight = np.minimum(F32(1) / denominator, LIMIT)
         if lk.spot:
-            direction = safe_normalize(np.asarray(light.spot_direction, dtype=np.float64)).astype(F32)
-            cosine = -_rowdot(np.atleast_2d(vp), direction)
-            spot = np.where(cosine >= F32(np.cos(np.radians(light.spot_cutoff))),
-                            np.power(np.maximum(cosine, F32(0)), F32(light.spot_exponent)), F32(0))
+            # The cone test is a discontinuity: decide it in float64, as the reference does.
+            direction = safe_normalize(np.asarray(light.spot_direction, dtype=np.float64))
+            cosine = -_rowdot(np.atleast_2d(vp64), direction)
+            inside = cosine >= np.cos(np.radians(light.spot_cutoff))
+            power = np.power(np.maximum(cosine, 0.0).astype(F32), F32(light.spot_exponent))
+            spot = np.where(inside, power, F32(0))
             weight = spot if weight is None else weight * spot
         return weight
 
@@ -151,7 +153,8 @@ class LightingPlan:
         lit = n_dot_vp > 0  # f_i: specular is gated on N.L, not on N.H
         if shininess_zero:  # 0^0 = 1
             return lit.astype(F32)
-        return np.where(lit, np.power(np.maximum(n_dot_h, F32(0)), F32(shininess)), F32(0))
+        power = np.minimum(np.power(np.maximum(n_dot_h, F32(0)), F32(shininess)), LIMIT)
+        return np.where(lit, power, F32(0))
 
     def _combine(self, ambient: np.ndarray, faces: _Faces, materials: tuple[FaceMaterial, FaceMaterial],
                  lighting: LightingState) -> Lit:

@@ -6,9 +6,9 @@ This is the evaluator the fast one is measured against: clarity over speed.
     c_pri = e_cm + a_cm*a_cs
           + sum_i att_i * spot_i * [ a_cm*a_cli + (n . VP_i) d_cm*d_cli + f_i (n . h_i)^s_rm s_cm*s_cli ]
 
-Where the equation is undefined (a light on the vertex with no constant attenuation, NaN
-inputs) the result is made finite: an infinite attenuation is the largest float, and the final
-clamp maps NaN to 0.
+Where the literal equation overflows (a light on the vertex with no constant attenuation, the
+power of an unnormalized normal) the factor is capped at ``CONTRIBUTION_LIMIT``, so a zero factor
+elsewhere still gives 0; the final clamp maps NaN inputs to 0.
 """
 
 from __future__ import annotations
@@ -17,11 +17,10 @@ import numpy as np
 
 from fixedgl.lighting.eye_space import safe_normalize
 from fixedgl.lighting.materials import FaceMaterial
-from fixedgl.lighting.result import Lit, clamp_color
+from fixedgl.lighting.result import CONTRIBUTION_LIMIT, Lit, clamp_color
 from fixedgl.state import LightModelState, LightState
 
 EYE_AT_INFINITY = np.array([0.0, 0.0, 1.0])  # the infinite viewer's direction, (0, 0, 1)
-LARGEST = np.finfo(np.float64).max
 
 
 def dot_clamped(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -49,7 +48,7 @@ def attenuation(light: LightState, distance: np.ndarray | None) -> np.ndarray | 
     k0, k1, k2 = light.attenuation
     denominator = k0 + k1 * distance + k2 * distance * distance
     with np.errstate(divide="ignore"):
-        return np.minimum(1.0 / denominator, LARGEST)
+        return np.minimum(1.0 / denominator, CONTRIBUTION_LIMIT)
 
 
 def spotlight(light: LightState, vp: np.ndarray) -> np.ndarray | float:
@@ -86,7 +85,8 @@ def specular_term(light: LightState, m: FaceMaterial, n: np.ndarray, vp: np.ndar
     ``0^0 = 1``: with shininess 0 the specular term is ``f_i s_cm * s_cli``.
     """
     f = np.sum(n * vp, axis=-1) > 0
-    power = np.power(dot_clamped(n, h), m.shininess)
+    with np.errstate(over="ignore"):  # an unnormalized normal can make n . h > 1
+        power = np.minimum(np.power(dot_clamped(n, h), m.shininess), CONTRIBUTION_LIMIT)
     return np.where(f, power, 0.0)[:, None] * m.specular[..., :3] * np.asarray(light.specular[:3])
 
 
