@@ -19,6 +19,15 @@ from fixedgl.api.matrix import (
     glMultTransposeMatrixf, glOrtho, glPopMatrix, glPushMatrix, glRotated, glRotatef, glScaled,
     glScalef, glTranslated, glTranslatef,
 )
-from fixedgl.api.primitives import glBegin, glEnd
+from fixedgl.api.arrays import *  # noqa: F403
+from fixedgl.api.immediate import *  # noqa: F403
+from fixedgl.api.lists import (
+    glCallList, glCallLists, glDeleteLists, glEndList, glGenLists, glIsList, glListBase, glNewList,
+)
+from fixedgl.api.render_mode import (
+    glFeedbackBuffer, glInitNames, glLoadName, glPassThrough, glPopName, glPushName, glRenderMode,
+    glSelectBuffer,
+)
+from fixedgl.api.viewport import glClipPlane, glDepthRange, glGetClipPlane, glPolygonMode, glViewport
 from fixedgl.api.queries import glGetBooleanv, glGetDoublev, glGetError, glGetFloatv, glGetIntegerv
 from fixedgl.errors import GLError

@@ -15,6 +15,15 @@ import numpy as np
 from fixedgl import constants as gl
 from fixedgl.errors import ErrorFlag
 from fixedgl.matrices import MatrixStack
+from fixedgl.pipeline.arrays import ClientArrays
+from fixedgl.pipeline.batch import ImmediateBatch, RasterSink
+from fixedgl.pipeline.state import (
+    MAX_CLIP_PLANES,
+    DisplayLists,
+    FeedbackState,
+    SelectionState,
+    ViewportState,
+)
 from fixedgl.state import (
     CAPABILITIES,
     MAX_MODELVIEW_STACK_DEPTH,
@@ -22,6 +31,7 @@ from fixedgl.state import (
     MAX_TEXTURE_STACK_DEPTH,
     CurrentState,
     LightingState,
+    MaterialState,
     PolygonState,
     Vec4,
 )
@@ -45,6 +55,17 @@ class Context:
         self.errors = ErrorFlag()
         self.attrib_stack: list[list[tuple[int, object]]] = []
         self.begin_mode: int | None = None
+        self.immediate: ImmediateBatch | None = None  # the primitive being specified
+        self.immediate_materials: tuple[MaterialState, MaterialState] | None = None  # at its glBegin
+        self.viewport = ViewportState(width=width, height=height)
+        self.clip_planes: list[tuple[float, float, float, float]] = [(0.0, 0.0, 0.0, 0.0)] * MAX_CLIP_PLANES
+        self.render_mode: int = gl.GL_RENDER
+        self.feedback = FeedbackState()
+        self.selection = SelectionState()
+        self.lists = DisplayLists()
+        self.arrays = ClientArrays()
+        # Where GL_RENDER sends rasterizable primitives (the rasterizer); None discards them.
+        self.raster: RasterSink | None = None
         # Bumped by every change the lighting result depends on; lets callers cache lit results.
         self.version = 0
 
@@ -71,7 +92,9 @@ class Context:
     # --- color material: the one place current color flows into the material --------------
     def set_current_color(self, rgba: Vec4) -> None:
         self.current = replace(self.current, color=rgba)
-        if self.enabled[gl.GL_COLOR_MATERIAL]:
+        # Inside glBegin/glEnd the tracked terms come from each vertex's color; the material
+        # records are brought up to date once, at glEnd.
+        if self.enabled[gl.GL_COLOR_MATERIAL] and self.begin_mode is None:
             self.apply_color_material()
         self.touch()
 

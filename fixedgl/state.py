@@ -117,6 +117,7 @@ class CurrentState:
     secondary_color: Vec4 = BLACK
     normal: Vec3 = (0.0, 0.0, 1.0)
     texture_coords: Vec4 = (0.0, 0.0, 0.0, 1.0)
+    edge_flag: bool = True
 
 
 # Capabilities glEnable accepts and their initial values. Those not listed here are GL_INVALID_ENUM.
@@ -156,6 +157,8 @@ POLYGON_CAPABILITIES = frozenset(
 class PolygonState:
     front_face: int = gl.GL_CCW
     cull_face_mode: int = gl.GL_BACK
+    front_mode: int = gl.GL_FILL
+    back_mode: int = gl.GL_FILL
 
 
 @dataclass

@@ -65,6 +65,11 @@ def _restore_lighting(ctx: Context, saved: LightingState) -> None:
     ctx.lighting = _copy_lighting(saved)
 
 
+def _restore_transform(ctx: Context, saved: tuple[int, list[tuple[float, ...]]]) -> None:
+    ctx.matrix_mode, planes = saved
+    ctx.clip_planes = list(planes)
+
+
 def _set_attr(name: str) -> Callable[[Context, Any], None]:
     return lambda ctx, value: setattr(ctx, name, value)
 
@@ -74,8 +79,10 @@ GROUPS: dict[int, AttribGroup] = {
     gl.GL_ENABLE_BIT: AttribGroup(*_enables(None)),
     gl.GL_LIGHTING_BIT: _with_enables(LIGHTING_CAPABILITIES, lambda ctx: _copy_lighting(ctx.lighting),
                                     _restore_lighting),
-    gl.GL_TRANSFORM_BIT: _with_enables(TRANSFORM_CAPABILITIES, lambda ctx: ctx.matrix_mode,
-                                       _set_attr("matrix_mode")),
+    gl.GL_TRANSFORM_BIT: _with_enables(TRANSFORM_CAPABILITIES,
+                                       lambda ctx: (ctx.matrix_mode, list(ctx.clip_planes)),
+                                       _restore_transform),
+    gl.GL_VIEWPORT_BIT: AttribGroup(lambda ctx: ctx.viewport, _set_attr("viewport")),
     gl.GL_POLYGON_BIT: _with_enables(POLYGON_CAPABILITIES, lambda ctx: ctx.polygon,
                                      _set_attr("polygon")),
 }

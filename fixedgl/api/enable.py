@@ -37,7 +37,7 @@ def glDisable(ctx: Context, cap: int) -> None:
     _set(ctx, cap, False)
 
 
-@entry_point(on_error=gl.GL_FALSE)
+@entry_point(on_error=gl.GL_FALSE, listable=False)
 def glIsEnabled(ctx: Context, cap: int) -> int:
     return gl.GL_TRUE if ctx.enabled[_capability(cap)] else gl.GL_FALSE
 

@@ -171,13 +171,13 @@ def _get_light(ctx: Context, light: int, pname: int, integer: bool) -> Any:
     return _as_result(values, np.float32)
 
 
-@entry_point()
+@entry_point(listable=False)
 def glGetLightfv(ctx: Context, light: int, pname: int) -> Any:
     """A light parameter as GL stores it (positions and directions in eye coordinates)."""
     return _get_light(ctx, light, pname, integer=False)
 
 
-@entry_point()
+@entry_point(listable=False)
 def glGetLightiv(ctx: Context, light: int, pname: int) -> Any:
     return _get_light(ctx, light, pname, integer=True)
 
@@ -206,6 +206,8 @@ def _set_material(ctx: Context, call: str, face: int, pname: int, params: Any, i
         changes = {f: new_value for f in fields if f not in tracked}
         if changes:
             setattr(ctx.lighting, name, replace(getattr(ctx.lighting, name), **changes))
+    if ctx.immediate is not None:  # a per-vertex material: applies to the vertices that follow
+        ctx.immediate.material_changed(ctx.lighting.front, ctx.lighting.back)
     ctx.touch()
 
 
@@ -241,12 +243,12 @@ def _get_material(ctx: Context, face: int, pname: int, integer: bool) -> Any:
     return _as_result(values, np.float32)
 
 
-@entry_point()
+@entry_point(listable=False)
 def glGetMaterialfv(ctx: Context, face: int, pname: int) -> Any:
     return _get_material(ctx, face, pname, integer=False)
 
 
-@entry_point()
+@entry_point(listable=False)
 def glGetMaterialiv(ctx: Context, face: int, pname: int) -> Any:
     return _get_material(ctx, face, pname, integer=True)
 

@@ -15,9 +15,11 @@ import numpy as np
 
 from fixedgl import constants as gl
 from fixedgl import convert
+from fixedgl.api.viewport import MAX_VIEWPORT_DIMS
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum
+from fixedgl.pipeline.state import MAX_LIST_NESTING, MAX_NAME_STACK_DEPTH
 from fixedgl.state import (
     CAPABILITIES,
     MAX_ATTRIB_STACK_DEPTH,
@@ -77,6 +79,24 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     gl.GL_MAX_ATTRIB_STACK_DEPTH: (lambda c: MAX_ATTRIB_STACK_DEPTH, "exact"),
     gl.GL_MAX_LIGHTS: (lambda c: MAX_LIGHTS, "exact"),
     gl.GL_MAX_CLIP_PLANES: (lambda c: MAX_CLIP_PLANES, "exact"),
+    gl.GL_VIEWPORT: (lambda c: (c.viewport.x, c.viewport.y, c.viewport.width, c.viewport.height), "exact"),
+    gl.GL_MAX_VIEWPORT_DIMS: (lambda c: MAX_VIEWPORT_DIMS, "exact"),
+    gl.GL_DEPTH_RANGE: (lambda c: (c.viewport.near, c.viewport.far), "mapped"),
+    gl.GL_RENDER_MODE: (lambda c: c.render_mode, "exact"),
+    gl.GL_FEEDBACK_BUFFER_SIZE: (lambda c: c.feedback.size, "exact"),
+    gl.GL_FEEDBACK_BUFFER_TYPE: (lambda c: c.feedback.type, "exact"),
+    gl.GL_SELECTION_BUFFER_SIZE: (lambda c: c.selection.size, "exact"),
+    gl.GL_NAME_STACK_DEPTH: (lambda c: len(c.selection.names), "exact"),
+    gl.GL_MAX_NAME_STACK_DEPTH: (lambda c: MAX_NAME_STACK_DEPTH, "exact"),
+    gl.GL_LIST_BASE: (lambda c: c.lists.base, "exact"),
+    gl.GL_LIST_INDEX: (lambda c: c.lists.compiling_name, "exact"),
+    gl.GL_LIST_MODE: (lambda c: c.lists.compiling.mode if c.lists.compiling else 0, "exact"),
+    gl.GL_MAX_LIST_NESTING: (lambda c: MAX_LIST_NESTING, "exact"),
+    gl.GL_EDGE_FLAG: (lambda c: c.current.edge_flag, "exact"),
+    gl.GL_POLYGON_MODE: (lambda c: (c.polygon.front_mode, c.polygon.back_mode), "exact"),
+    **{cap: ((lambda c, cap=cap: c.arrays.by_capability()[cap].enabled), "exact")
+       for cap in (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_COLOR_ARRAY, gl.GL_TEXTURE_COORD_ARRAY,
+                   gl.GL_EDGE_FLAG_ARRAY)},
 } | {cap: ((lambda c, cap=cap: c.enabled[cap]), "exact") for cap in CAPABILITIES}
 
 
@@ -93,31 +113,31 @@ def _result(values: np.ndarray, dtype: type) -> Any:
     return values.reshape(-1)[0] if values.size == 1 else values
 
 
-@entry_point()
+@entry_point(listable=False)
 def glGetFloatv(ctx: Context, pname: int) -> Any:
     values, _ = _read(ctx, pname)
     return _result(values, np.float32)
 
 
-@entry_point()
+@entry_point(listable=False)
 def glGetDoublev(ctx: Context, pname: int) -> Any:
     values, _ = _read(ctx, pname)
     return _result(values, np.float64)
 
 
-@entry_point()
+@entry_point(listable=False)
 def glGetIntegerv(ctx: Context, pname: int) -> Any:
     values, int_kind = _read(ctx, pname)
     return _result(TO_INT[int_kind](values), np.int32)
 
 
-@entry_point()
+@entry_point(listable=False)
 def glGetBooleanv(ctx: Context, pname: int) -> Any:
     values, _ = _read(ctx, pname)
     return _result(values != 0, np.uint8)
 
 
-@entry_point(on_error=gl.GL_NO_ERROR)
+@entry_point(on_error=gl.GL_NO_ERROR, listable=False)
 def glGetError(ctx: Context) -> int:
     """Return and clear the error flag (only meaningful with error checking off)."""
     return convert.named(ctx.errors.take(), ERROR_CODES)

@@ -7,6 +7,7 @@ and hands the rest to the evaluator the precision names.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -19,13 +20,14 @@ from fixedgl.lighting.key import LightingKey, lighting_key
 from fixedgl.lighting.materials import face_material
 from fixedgl.lighting.reference import light_reference
 from fixedgl.lighting.result import Lit, clamp_color
-from fixedgl.state import MAX_LIGHTS
+from fixedgl.state import MAX_LIGHTS, MaterialState
 
 if TYPE_CHECKING:
     from fixedgl.context import Context
 
 PRECISIONS = ("float32", "float64")
-__all__ = ["Lit", "LightingKey", "PLAN_CACHE_STATS", "PRECISIONS", "light_arrays", "state_key"]
+__all__ = ["Lit", "LightingKey", "PLAN_CACHE_STATS", "PRECISIONS", "light_arrays", "light_eye_space",
+           "state_key"]
 
 
 def _array(name: str, value: Any, widths: tuple[int, ...], count: int | None) -> np.ndarray:
@@ -75,18 +77,33 @@ def light_arrays(ctx: Context, vertices: Any, normals: Any = None, colors: Any =
     count = len(v)
     n = _array("normals", ctx.current.normal if normals is None else normals, (3,), count)
     c = _rgba(_array("colors", ctx.current.color if colors is None else colors, (3, 4), count))
+    modelview = ctx.modelview
+    eye_vertex = eye_positions(modelview, v)
+    return light_eye_space(ctx, eye_vertex, n, c, precision=precision)
+
+
+def light_eye_space(ctx: Context, eye_vertex: np.ndarray, normals: np.ndarray, colors: np.ndarray, *,
+                    precision: str = "float32", materials: tuple[MaterialState, MaterialState] | None = None,
+                    ) -> Lit:
+    """Light vertices already in eye space (N, 4); ``normals`` (N, 3) are still in object space.
+
+    ``materials`` replaces the (front, back) material of the state, for a run of vertices that was
+    given its own material between glBegin and glEnd.
+    """
+    count = len(eye_vertex)
     dtype = np.float32 if precision == "float32" else np.float64
     if not ctx.enabled[gl.GL_LIGHTING]:
         secondary = np.broadcast_to(np.asarray(ctx.current.secondary_color), (count, 4))
-        return Lit(clamp_color(c).astype(dtype), clamp_color(secondary).astype(dtype))
-
+        return Lit(clamp_color(colors).astype(dtype), clamp_color(secondary).astype(dtype))
     modelview = ctx.modelview
-    eye_vertex = eye_positions(modelview, v)
-    eye_normal = eye_normals(modelview, n, ctx.enabled[gl.GL_NORMALIZE], ctx.enabled[gl.GL_RESCALE_NORMAL])
+    eye_normal = eye_normals(modelview, normals, ctx.enabled[gl.GL_NORMALIZE],
+                             ctx.enabled[gl.GL_RESCALE_NORMAL])
     lighting = ctx.lighting
+    if materials is not None:
+        lighting = replace(lighting, front=materials[0], back=materials[1])
     tracking = lighting.color_material if ctx.enabled[gl.GL_COLOR_MATERIAL] else None
-    front = face_material(lighting.front, "front", tracking, c)
-    back = face_material(lighting.back, "back", tracking, c)
+    front = face_material(lighting.front, "front", tracking, colors)
+    back = face_material(lighting.back, "back", tracking, colors)
     lights = enabled_lights(ctx)
     if precision == "float64":
         return light_reference([lighting.lights[i] for i in lights], lighting.model, front, back,

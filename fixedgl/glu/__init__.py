@@ -1,0 +1,51 @@
+"""The implementation behind :mod:`fixedgl.GLU`, SGI's libGLU rewritten in Python.
+
+* :mod:`fixedgl.glu.matrix`: gluPerspective, gluLookAt, gluOrtho2D, gluPickMatrix, gluProject,
+  gluUnProject, gluUnProject4 (libGLU's ``project.c``).
+* :mod:`fixedgl.glu.quadrics`: quadric objects, gluSphere, gluCylinder, gluDisk, gluPartialDisk
+  (libGLU's ``quad.c``, the same GL calls with the same float arithmetic).
+* :mod:`fixedgl.glu.strings`: gluErrorString, gluGetString, gluCheckExtension.
+* :mod:`fixedgl.glu.recording`: :class:`~fixedgl.glu.recording.Recorder`, a stand-in GL module
+  that records the calls GLU makes.
+
+GLU is a client of GL: every function here draws or multiplies matrices through the GL module
+returned by :func:`target` (``fixedgl.GL`` unless replaced), looked up when the GLU function is
+called, so GL's errors and its glBegin/glEnd rules apply and the calls can be recorded::
+
+    from fixedgl.glu import drawing_to
+    from fixedgl.glu.recording import Recorder
+
+    with drawing_to(Recorder()) as calls:
+        gluSphere(quadric, 1.0, 16, 8)
+    calls.primitives()          # what libGLU would have sent to GL, vertex by vertex
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any, TypeVar
+
+T = TypeVar("T")
+
+_override: Any = None
+
+
+def target() -> Any:
+    """The GL module GLU calls into: ``fixedgl.GL``, or the stand-in set by :func:`drawing_to`."""
+    if _override is not None:
+        return _override
+    import fixedgl.GL
+
+    return fixedgl.GL
+
+
+@contextmanager
+def drawing_to(module: T) -> Iterator[T]:
+    """Make GLU call ``module`` (anything with the GL functions GLU uses) inside the block."""
+    global _override
+    previous, _override = _override, module
+    try:
+        yield module
+    finally:
+        _override = previous

@@ -1,0 +1,89 @@
+"""A batch of vertices on their way through the pipeline, and how immediate mode builds one."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from fixedgl.state import CurrentState, MaterialState
+
+
+@dataclass
+class VertexBatch:
+    """The vertices of one glBegin/glEnd or one glDraw* call, in object space.
+
+    ``material_runs`` lists (first vertex, front, back) where glMaterial changed the material
+    between vertices; empty means every vertex uses the context's material.
+    """
+
+    mode: int
+    positions: np.ndarray  # (N, 4)
+    normals: np.ndarray  # (N, 3)
+    colors: np.ndarray  # (N, 4)
+    texcoords: np.ndarray  # (N, 4)
+    edge_flags: np.ndarray  # (N,) bool
+    material_runs: list[tuple[int, MaterialState, MaterialState]] = field(default_factory=list)
+
+    def __len__(self) -> int:
+        return len(self.positions)
+
+
+class ImmediateBatch:
+    """What glVertex records between glBegin and glEnd: each position with the current
+    attributes (an immutable record, so recording is one append) and material changes."""
+
+    def __init__(self, mode: int) -> None:
+        self.mode = mode
+        self.positions: list[tuple[float, float, float, float]] = []
+        self.attributes: list[CurrentState] = []
+        self.material_runs: list[tuple[int, MaterialState, MaterialState]] = []
+
+    def add_vertex(self, position: tuple[float, float, float, float], current: CurrentState) -> None:
+        self.positions.append(position)
+        self.attributes.append(current)
+
+    def material_changed(self, front: MaterialState, back: MaterialState) -> None:
+        start = len(self.positions)
+        if self.material_runs and self.material_runs[-1][0] == start:
+            self.material_runs.pop()
+        self.material_runs.append((start, front, back))
+
+    def to_batch(self, initial: tuple[MaterialState, MaterialState]) -> VertexBatch:
+        """The recorded vertices as arrays; ``initial`` is the material at glBegin."""
+        attributes = self.attributes
+        runs = self.material_runs
+        if runs and runs[0][0] != 0:
+            runs = [(0, *initial), *runs]
+        count = len(self.positions)
+        return VertexBatch(
+            mode=self.mode,
+            positions=np.array(self.positions, dtype=np.float64).reshape(count, 4),
+            normals=np.array([a.normal for a in attributes], dtype=np.float64).reshape(count, 3),
+            colors=np.array([a.color for a in attributes], dtype=np.float64).reshape(count, 4),
+            texcoords=np.array([a.texture_coords for a in attributes], dtype=np.float64).reshape(count, 4),
+            edge_flags=np.array([a.edge_flag for a in attributes], dtype=bool).reshape(count),
+            material_runs=[r for r in runs if r[0] < count],
+        )
+
+
+@dataclass
+class WindowPrimitives:
+    """Primitives ready to rasterize: (M, k, ...) arrays, k = 1, 2 or 3 vertices each.
+
+    ``window`` holds x, y, z in window coordinates and the clip w (for perspective-correct
+    interpolation); colors are the ones selected for each primitive (facing, flat shading).
+    """
+
+    kind: str  # "points", "lines" or "triangles"
+    window: np.ndarray
+    primary: np.ndarray
+    secondary: np.ndarray
+    texcoords: np.ndarray
+
+
+class RasterSink(Protocol):
+    """What GL_RENDER hands its primitives to (the software rasterizer, or a GL backend)."""
+
+    def draw(self, primitives: WindowPrimitives) -> None: ...
