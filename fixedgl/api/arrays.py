@@ -114,12 +114,13 @@ def array_batch(ctx: Context, mode: int, indices: np.ndarray) -> VertexBatch:
     arrays, current, count = ctx.arrays, ctx.current, len(indices)
 
     def attribute(pointer: ArrayPointer, default: tuple[float, ...], width: int) -> np.ndarray:
+        constant = np.broadcast_to(np.asarray(default, dtype=np.float64), (count, width))
         if not pointer.enabled or pointer.data is None:
-            return np.broadcast_to(np.asarray(default, dtype=np.float64), (count, width)).copy()
+            return constant  # a read-only view: one value for every vertex
         values = pointer.read(indices)
         if values.shape[1] == width:
             return values
-        filled = np.broadcast_to(np.asarray(default, dtype=np.float64), (count, width)).copy()
+        filled = constant.copy()
         filled[:, :values.shape[1]] = values
         return filled
 

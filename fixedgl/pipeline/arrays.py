@@ -42,14 +42,22 @@ class ArrayPointer:
         if needed > len(self.data):
             raise ValueError(f"vertex array holds {len(self.data)} bytes; drawing element {count - 1} "
                              f"needs {needed}")
-        start = (indices * stride)[:, None] + np.arange(element)
-        raw = self.data[start].reshape(-1).view(dtype).reshape(len(indices), self.size)
+        elements = np.lib.stride_tricks.as_strided(self.data, shape=(count, element), strides=(stride, 1),
+                                                   writeable=False)
+        chosen = elements[indices[0]:indices[0] + len(indices)] if _is_range(indices) else elements[indices]
+        raw = np.ascontiguousarray(chosen).view(dtype).reshape(len(indices), self.size)
         values = raw.astype(np.float64)
         if self.normalized and self.type in SIGNED_BITS:
             values = (2.0 * values + 1.0) / (2.0 ** SIGNED_BITS[self.type] - 1.0)
         elif self.normalized and self.type in UNSIGNED_BITS:
             values = values / (2.0 ** UNSIGNED_BITS[self.type] - 1.0)
         return values
+
+
+def _is_range(indices: np.ndarray) -> bool:
+    """Consecutive indices (glDrawArrays): read a slice instead of gathering."""
+    return len(indices) > 0 and indices[-1] - indices[0] == len(indices) - 1 and bool(
+        np.all(np.diff(indices) == 1))
 
 
 def as_bytes(call: str, data: Any, dtype: np.dtype) -> np.ndarray:

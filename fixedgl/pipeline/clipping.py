@@ -1,7 +1,8 @@
 """Clipping against the view volume and the user clip planes (GL 2.1 section 2.12).
 
-Primitives wholly inside pass untouched and those wholly outside one plane are dropped, both
-decided for all primitives at once; only primitives that cross a plane are clipped one by one.
+The pipeline decides from the vertices' outcodes, for all primitives at once, which are wholly
+inside (untouched) and which wholly outside one plane (dropped); only primitives that cross a
+plane come here, one by one.
 New vertices interpolate every attribute of the row linearly in clip space. Planes are taken
 in Mesa's order (right, left, top, bottom, near, far, then user planes), so clipped polygons
 come out with the same vertices in the same order.
@@ -11,32 +12,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from fixedgl.pipeline.vertices import CLIP, EYE
-
-# Each view-volume plane as coefficients of clip (x, y, z, w): inside where the dot is >= 0.
-VIEW_VOLUME = np.array([
-    [-1.0, 0.0, 0.0, 1.0],  # right:  x <= w
-    [1.0, 0.0, 0.0, 1.0],  # left:   -w <= x
-    [0.0, -1.0, 0.0, 1.0],  # top
-    [0.0, 1.0, 0.0, 1.0],  # bottom
-    [0.0, 0.0, 1.0, 1.0],  # near
-    [0.0, 0.0, -1.0, 1.0],  # far
-])
+from fixedgl.pipeline.vertices import CLIP, EYE, VIEW_VOLUME, plane_distances
 
 
-def plane_distances(rows: np.ndarray, user_planes: list[np.ndarray]) -> np.ndarray:
-    """(..., P) signed distances of each vertex row to each plane (inside >= 0)."""
-    distances = [rows[..., CLIP] @ VIEW_VOLUME.T]
-    if user_planes:
-        distances.append(rows[..., EYE] @ np.array(user_planes).T)
-    return np.concatenate(distances, axis=-1)
-
-
-def classify(distances: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """For (M, k, P) distances of M primitives: (inside, outside) masks; the rest cross a plane."""
-    inside = np.all(distances >= 0, axis=(1, 2))
-    outside = np.any(np.all(distances < 0, axis=1), axis=1)
-    return inside, outside
+def _distances(rows: np.ndarray, user_planes: list[np.ndarray]) -> np.ndarray:
+    return plane_distances(rows[..., CLIP], rows[..., EYE], user_planes)
 
 
 def _interpolate(a: np.ndarray, b: np.ndarray, da: float, db: float) -> np.ndarray:
@@ -57,7 +37,7 @@ def clip_polygon(rows: np.ndarray, user_planes: list[np.ndarray],
     for plane in range(view_planes + len(user_planes)):
         if len(polygon) < 3:
             break
-        d = plane_distances(np.array(polygon), user_planes)[:, plane]
+        d = _distances(np.array(polygon), user_planes)[:, plane]
         if np.all(d >= 0):
             continue
         clipped, clipped_flags = [], []
@@ -79,7 +59,7 @@ def clip_polygon(rows: np.ndarray, user_planes: list[np.ndarray],
 
 def clip_line(rows: np.ndarray, user_planes: list[np.ndarray]) -> np.ndarray | None:
     """The (2, ROW_WIDTH) segment clipped to all planes, or None when nothing is left."""
-    d = plane_distances(rows, user_planes)
+    d = _distances(rows, user_planes)
     t0, t1 = 0.0, 1.0
     for plane in range(d.shape[1]):
         d0, d1 = d[0, plane], d[1, plane]

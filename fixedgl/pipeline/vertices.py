@@ -1,10 +1,9 @@
-"""Per-vertex processing: lighting, eye and clip coordinates, texture coordinates.
-
-The result is one float64 row per vertex holding every attribute that clipping interpolates,
-so clipping and flat shading treat them all alike.
-"""
+"""Per-vertex processing: lighting, eye, clip and window coordinates, texture coordinates,
+and each vertex's clip outcode (which planes it is outside of)."""
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -14,33 +13,86 @@ from fixedgl.lighting import light_eye_space
 from fixedgl.lighting.eye_space import eye_positions
 from fixedgl.pipeline.batch import VertexBatch
 
-# Column slices of a vertex row.
+# Column slices of an attribute row, the form clipping interpolates.
 CLIP = slice(0, 4)
 EYE = slice(4, 8)
 FRONT = slice(8, 12)
 FRONT_SECONDARY = slice(12, 16)
 BACK = slice(16, 20)
 BACK_SECONDARY = slice(20, 24)
+COLORS = slice(8, 24)
 TEXCOORD = slice(24, 28)
 ROW_WIDTH = 28
 
+# Each view-volume plane as coefficients of clip (x, y, z, w), inside where the dot is >= 0,
+# in Mesa's clipping order: right, left, top, bottom, near, far; user planes follow.
+VIEW_VOLUME = np.array([
+    [-1.0, 0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 1.0],
+    [0.0, -1.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0],
+    [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, -1.0, 1.0],
+])
 
-def process_vertices(ctx: Context, batch: VertexBatch, precision: str = "float32") -> np.ndarray:
-    """(N, ROW_WIDTH) rows: clip and eye coordinates, lit colors of both faces, texcoords."""
-    rows = np.empty((len(batch), ROW_WIDTH))
+
+@dataclass
+class Vertices:
+    """A processed batch. ``colors[:, 0..3]`` are front primary, front secondary, back primary,
+    back secondary (the back ones equal the front ones unless two-sided lighting is on)."""
+
+    clip: np.ndarray  # (N, 4) float64
+    eye: np.ndarray  # (N, 4) float64
+    window: np.ndarray  # (N, 4): window x, y, z and clip w
+    colors: np.ndarray  # (N, 4, 4) float32
+    texcoords: np.ndarray  # (N, 4)
+    outcodes: np.ndarray  # (N,) bit p set: outside plane p
+
+    def rows(self, index: np.ndarray) -> np.ndarray:
+        """Attribute rows of the vertices ``index`` (any shape), for clipping."""
+        parts = (self.clip[index], self.eye[index], self.colors[index].reshape(*np.shape(index), 16),
+                 self.texcoords[index])
+        return np.concatenate(parts, axis=-1).astype(np.float64)
+
+
+def plane_distances(clip: np.ndarray, eye: np.ndarray, user_planes: list[np.ndarray]) -> np.ndarray:
+    """(..., P) signed distances to the view-volume planes and the user planes (inside >= 0)."""
+    distances = [clip @ VIEW_VOLUME.T]
+    if user_planes:
+        distances.append(eye @ np.array(user_planes).T)
+    return np.concatenate(distances, axis=-1)
+
+
+def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
+    """Window x, y, z (glViewport, glDepthRange) and the clip w, of (..., 4) clip coordinates."""
+    v = ctx.viewport
+    w = clip[..., 3]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inverse_w = 1.0 / w
+    window = np.empty(clip.shape)
+    window[..., 0] = (clip[..., 0] * inverse_w + 1.0) * (v.width / 2.0) + v.x
+    window[..., 1] = (clip[..., 1] * inverse_w + 1.0) * (v.height / 2.0) + v.y
+    window[..., 2] = clip[..., 2] * inverse_w * ((v.far - v.near) / 2.0) + (v.far + v.near) / 2.0
+    window[..., 3] = w
+    return window
+
+
+def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndarray],
+                     precision: str = "float32") -> Vertices:
+    count = len(batch)
     eye = eye_positions(ctx.modelview, batch.positions)
-    rows[:, EYE] = eye
-    rows[:, CLIP] = eye @ ctx.projection.T
-    rows[:, TEXCOORD] = batch.texcoords @ ctx.stacks[gl.GL_TEXTURE].top.T
+    clip = eye @ ctx.projection.T
+    texture_matrix = ctx.stacks[gl.GL_TEXTURE].top
+    texcoords = batch.texcoords if np.array_equal(texture_matrix, np.eye(4)) else \
+        batch.texcoords @ texture_matrix.T
+    colors = np.empty((count, 4, 4), dtype=np.float32)
     runs = batch.material_runs or [(0, None, None)]
-    bounds = [start for start, _, _ in runs] + [len(batch)]
+    bounds = [start for start, _, _ in runs] + [count]
     for (start, front, back), stop in zip(runs, bounds[1:]):
         part = slice(start, stop)
         materials = None if front is None else (front, back)
         lit = light_eye_space(ctx, eye[part], batch.normals[part], batch.colors[part],
                               precision=precision, materials=materials)
-        rows[part, FRONT] = lit.primary
-        rows[part, FRONT_SECONDARY] = lit.secondary
-        rows[part, BACK] = lit.primary if lit.back_primary is None else lit.back_primary
-        rows[part, BACK_SECONDARY] = lit.secondary if lit.back_secondary is None else lit.back_secondary
-    return rows
+        colors[part, 0], colors[part, 1] = lit.primary, lit.secondary
+        colors[part, 2] = lit.primary if lit.back_primary is None else lit.back_primary
+        colors[part, 3] = lit.secondary if lit.back_secondary is None else lit.back_secondary
+    outside = plane_distances(clip, eye, user_planes) < 0
+    outcodes = (outside * (1 << np.arange(outside.shape[1]))).sum(axis=1)
+    return Vertices(clip, eye, window_coordinates(ctx, clip), colors, texcoords, outcodes)
