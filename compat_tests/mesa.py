@@ -22,9 +22,10 @@ Both paths return an :class:`Outcome` (the normalized value, or the exception a 
 the scene's tolerance.
 
 Extension points for later per-vertex and pixel comparisons: :class:`Scene` carries the
-framebuffer size (``width``/``height``) the Mesa context is made current with, and
+framebuffer size (``width``/``height``) the Mesa context is made current with,
 ``mesa_divergence`` to mark a scene where Mesa is known to be wrong (the test then xfails
-strictly, so a Mesa upgrade that fixes it is noticed).
+strictly, so a Mesa upgrade that fixes it is noticed), and ``compare`` for a comparison of the
+scene's own (feedback streams use per-field tolerances, see ``compat_tests.scenes.capture``).
 """
 
 from __future__ import annotations
@@ -46,6 +47,8 @@ GLModule = Any
 # JSON-able data as :func:`normalize` produces it.
 JSON = Any
 SceneFunction = Callable[[GLModule], Any]
+# A scene's own comparison: (Mesa's value, fixedgl's value) -> the differences, as readable lines.
+Comparison = Callable[[Any, Any], list[str]]
 F = TypeVar("F", bound=SceneFunction)
 
 # Tolerances for floats. fixedgl composes matrices and transforms positions and directions in
@@ -77,6 +80,8 @@ class Scene:
     height: int = 4
     # Set to the reason when Mesa is known to be wrong here; the test then xfails (strictly).
     mesa_divergence: str | None = None
+    # Compares the two values instead of :func:`differences` (per-field tolerances, token streams).
+    compare: Comparison | None = None
 
 
 SCENES: dict[str, Scene] = {}
@@ -264,4 +269,6 @@ def report(registered: Scene, mesa: Outcome, fixed: Outcome) -> list[str]:
         return [f"the scene failed on Mesa (a harness or scene bug): {mesa.error}"]
     if fixed.error is not None:
         return [f"the scene raised on fixedgl: {fixed.error}"]
+    if registered.compare is not None:
+        return registered.compare(mesa.value, fixed.value)
     return differences(mesa.value, fixed.value, rel_tol=registered.rel_tol, abs_tol=registered.abs_tol)

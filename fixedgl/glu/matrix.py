@@ -223,7 +223,7 @@ def gluProject(objX: float, objY: float, objZ: float, model: Any = None, proj: A
     return x * v[2] + v[0], y * v[3] + v[1], z
 
 
-def _unproject(call: str, window: list[float], m: list[float], p: list[float], v: list[int],
+def _unproject(window: list[float], m: list[float], p: list[float], v: list[int],
                near: float | None, far: float | None) -> list[float]:
     inverse = _invert(_multiply(m, p))
     if inverse is None:
@@ -245,7 +245,7 @@ def gluUnProject(winX: float, winY: float, winZ: float, model: Any = None, proj:
     """
     winX, winY, winZ = _scalars("gluUnProject", winX, winY, winZ)
     m, p, v = _state("gluUnProject", model, proj, view)
-    out = _unproject("gluUnProject", [winX, winY, winZ, 1.0], m, p, v, None, None)
+    out = _unproject([winX, winY, winZ, 1.0], m, p, v, None, None)
     return out[0] / out[3], out[1] / out[3], out[2] / out[3]
 
 
@@ -258,5 +258,5 @@ def gluUnProject4(winX: float, winY: float, winZ: float, clipW: float, model: An
     """
     winX, winY, winZ, clipW, near, far = _scalars("gluUnProject4", winX, winY, winZ, clipW, near, far)
     m, p, v = _state("gluUnProject4", model, proj, view)
-    out = _unproject("gluUnProject4", [winX, winY, winZ, clipW], m, p, v, near, far)
+    out = _unproject([winX, winY, winZ, clipW], m, p, v, near, far)
     return out[0], out[1], out[2], out[3]

@@ -93,7 +93,8 @@ def _from_vertices(ctx: Context, verts: Vertices, corners: np.ndarray, source: n
     primary, secondary = colors[:, :, 0], colors[:, :, 1]
     if use_back is not None:
         back = use_back[:, None, None]
-        primary, secondary = np.where(back, colors[:, :, 2], primary), np.where(back, colors[:, :, 3], secondary)
+        primary = np.where(back, colors[:, :, 2], primary)
+        secondary = np.where(back, colors[:, :, 3], secondary)
     return Emitted(source, verts.window[corners], primary, secondary, verts.texcoords[corners])
 
 
