@@ -46,6 +46,8 @@ class Emitted:
         parts = [p for p in parts if len(p.source)]
         if not parts:
             return Emitted(*(np.zeros((0,)),) * 5)
+        if len(parts) == 1:
+            return parts[0]
         joined = Emitted(*(np.concatenate([getattr(p, f) for p in parts]) for f in
                            ("source", "window", "primary", "secondary", "texcoords")))
         order = np.argsort(joined.source, kind="stable")
@@ -80,22 +82,35 @@ def _two_sided(ctx: Context) -> bool:
 def _split(verts: Vertices, corners: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(inside, crossing) primitive indices by outcodes; the others are wholly outside a plane."""
     codes = verts.outcodes[corners]
-    any_out = np.bitwise_or.reduce(codes, axis=1)
-    all_out = np.bitwise_and.reduce(codes, axis=1)
+    any_out, all_out = codes[:, 0].copy(), codes[:, 0].copy()
+    for k in range(1, corners.shape[1]):
+        any_out |= codes[:, k]
+        all_out &= codes[:, k]
     return np.flatnonzero(any_out == 0), np.flatnonzero((any_out != 0) & (all_out == 0))
 
 
+def _gather(values: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """``values[index]``, without copying when every row is the same (a broadcast constant)."""
+    if values.strides[0] == 0:
+        return np.broadcast_to(values[0], (*index.shape, *values.shape[1:]))
+    return values[index]
+
+
 def _from_vertices(ctx: Context, verts: Vertices, corners: np.ndarray, source: np.ndarray,
-                   use_back: np.ndarray | None) -> Emitted:
-    """Unclipped primitives, gathered from the vertex arrays."""
+                   use_back: np.ndarray | None, window: np.ndarray | None = None) -> Emitted:
+    """Unclipped primitives, gathered from the vertex arrays (``window``: already gathered)."""
     colored = np.repeat(corners[:, -1:], corners.shape[1], axis=1) if _flat(ctx) else corners
-    colors = verts.colors[colored]  # (M, k, 4, 4)
-    primary, secondary = colors[:, :, 0], colors[:, :, 1]
+    primary = verts.colors[colored, 0]
+    separate = ctx.enabled[gl.GL_LIGHTING] and ctx.lighting.model.separate_specular
+    # Without separate specular the secondary color is one constant for the whole batch.
+    secondary = verts.colors[colored, 1] if separate else np.broadcast_to(verts.colors[0, 1], primary.shape)
     if use_back is not None:
         back = use_back[:, None, None]
-        primary = np.where(back, colors[:, :, 2], primary)
-        secondary = np.where(back, colors[:, :, 3], secondary)
-    return Emitted(source, verts.window[corners], primary, secondary, verts.texcoords[corners])
+        primary = np.where(back, verts.colors[colored, 2], primary)
+        if separate:
+            secondary = np.where(back, verts.colors[colored, 3], secondary)
+    return Emitted(source, verts.window[corners] if window is None else window, primary, secondary,
+                   _gather(verts.texcoords, corners))
 
 
 def _from_rows(ctx: Context, pieces: list[np.ndarray], source: list[int],
@@ -163,9 +178,14 @@ def _triangles(ctx: Context, verts: Vertices, found: assembly.Triangles, edge_fl
     """Facing and culling are decided per assembled triangle (clipped pieces inherit them);
     then each triangle is filled, or drawn as its boundary edges or vertices (glPolygonMode)."""
     corners = found.corners
-    front_facing = _front_facing(ctx, verts.window[corners])
-    keep = np.flatnonzero(~_culled(ctx, front_facing))
-    corners, front_facing = corners[keep], front_facing[keep]
+    window = verts.window[corners]
+    front_facing = _front_facing(ctx, window)
+    culled = _culled(ctx, front_facing)
+    if culled.any():
+        keep = np.flatnonzero(~culled)
+        corners, front_facing, window = corners[keep], front_facing[keep], window[keep]
+    else:
+        keep = slice(None)
     inside, crossing = _split(verts, corners)
     two_sided = _two_sided(ctx)
     # A polygon edge is drawn in line/point mode if it is on the boundary and its first vertex
@@ -184,7 +204,8 @@ def _triangles(ctx: Context, verts: Vertices, found: assembly.Triangles, edge_fl
             piece_starts.append(k == 0)
     source_array = np.array(source, dtype=np.intp)
     emitted = Emitted.join([
-        _from_vertices(ctx, verts, corners[inside], inside, ~front_facing[inside] if two_sided else None),
+        _from_vertices(ctx, verts, corners[inside], inside, ~front_facing[inside] if two_sided else None,
+                       window[inside]),
         _from_rows(ctx, pieces, source, ~front_facing[source_array] if two_sided else None),
     ])
     facing = front_facing[emitted.source.astype(np.intp)]

@@ -94,5 +94,7 @@ def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndar
         colors[part, 2] = lit.primary if lit.back_primary is None else lit.back_primary
         colors[part, 3] = lit.secondary if lit.back_secondary is None else lit.back_secondary
     outside = plane_distances(clip, eye, user_planes) < 0
-    outcodes = (outside * (1 << np.arange(outside.shape[1]))).sum(axis=1)
+    outcodes = np.zeros(count, dtype=np.int32)
+    for plane in range(outside.shape[1]):
+        outcodes |= outside[:, plane].astype(np.int32) << plane
     return Vertices(clip, eye, window_coordinates(ctx, clip), colors, texcoords, outcodes)
