@@ -20,6 +20,7 @@ from fixedgl.api.matrix import (
     glScalef, glTranslated, glTranslatef,
 )
 from fixedgl.api.arrays import *  # noqa: F403
+from fixedgl.api.framebuffer import *  # noqa: F403
 from fixedgl.api.immediate import *  # noqa: F403
 from fixedgl.api.lists import (
     glCallList, glCallLists, glDeleteLists, glEndList, glGenLists, glIsList, glListBase, glNewList,
@@ -28,6 +29,7 @@ from fixedgl.api.render_mode import (
     glFeedbackBuffer, glInitNames, glLoadName, glPassThrough, glPopName, glPushName, glRenderMode,
     glSelectBuffer,
 )
+from fixedgl.api.textures import *  # noqa: F403
 from fixedgl.api.viewport import glClipPlane, glDepthRange, glGetClipPlane, glPolygonMode, glViewport
 from fixedgl.api.queries import glGetBooleanv, glGetDoublev, glGetError, glGetFloatv, glGetIntegerv
 from fixedgl.errors import GLError
