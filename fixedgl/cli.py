@@ -42,6 +42,18 @@ def _print_ascii(image: np.ndarray, width: int = 48) -> None:
         print("".join(ramp[min(int(v * len(ramp)), len(ramp) - 1)] for v in row))
 
 
+def _run(args: argparse.Namespace) -> int:
+    from fixedgl.runner import run_program, split_options
+
+    program_args, out, frame_count, window = split_options(args.arguments)
+    result = run_program(args.program, program_args, out=out, frame_count=frame_count, window=window)
+    if result.message:
+        print(result.message, file=sys.stderr)
+    for path in result.written:
+        print(f"wrote {path} (frame {result.frames})")
+    return result.status
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m fixedgl", description=__doc__)
     commands = parser.add_subparsers(dest="command", required=True)
@@ -50,6 +62,15 @@ def main(argv: list[str] | None = None) -> int:
     lecture.add_argument("--size", type=int, default=256)
     lecture.add_argument("--precision", choices=("float32", "float64"), default="float32")
     lecture.set_defaults(run=_lecture)
+    run = commands.add_parser(
+        "run", help="run an unmodified legacy PyOpenGL/GLUT program on fixedgl",
+        description="Run PROGRAM with OpenGL.GL/GLU/GLUT resolved to fixedgl. Options after the "
+                    "program: --out FRAME.png (write the frame), --frames N (the N-th finished "
+                    "frame, default 1), --window (a real window through glfw); other arguments go "
+                    "to the program.")
+    run.add_argument("program")
+    run.add_argument("arguments", nargs=argparse.REMAINDER)
+    run.set_defaults(run=_run)
     args = parser.parse_args(argv)
     return args.run(args)
 
