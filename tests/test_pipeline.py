@@ -401,7 +401,7 @@ def test_name_stack_errors_in_select_mode():
     gl.glRenderMode(gl.GL_RENDER)
 
 
-def test_rect_is_a_polygon():
+def test_rect_is_one_quad_like_mesa():
     _, records = feedback(lambda: gl.glRectf(-0.5, -0.5, 0.5, 0.5))
     assert [int(r[0]) for r in records] == [T, T]
-    np.testing.assert_allclose([v.vertex[:2] for v in records[0][1:]], [[75, 25], [75, 75], [25, 25]])
+    np.testing.assert_allclose([v.vertex[:2] for v in records[0][1:]], [[25, 25], [75, 25], [25, 75]])

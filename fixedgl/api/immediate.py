@@ -100,13 +100,13 @@ def _rect_function(name: str, vector_form: bool) -> Callable[..., None]:
             (x1, y1), (x2, y2) = convert.vector(name, args[0], 2), convert.vector(name, args[1], 2)
         else:
             x1, y1, x2, y2 = (convert.scalar(name, a) for a in args)
-        batch = ImmediateBatch(gl.GL_POLYGON)
+        batch = ImmediateBatch(gl.GL_QUADS)  # Mesa draws glRect as one quad
         for x, y in ((x1, y1), (x2, y1), (x2, y2), (x1, y2)):
             batch.add_vertex((x, y, 0.0, 1.0), ctx.current)
         draw_batch(ctx, batch.to_batch((ctx.lighting.front, ctx.lighting.back)))
 
     impl.__name__ = impl.__qualname__ = name
-    impl.__doc__ = "Draw an axis-aligned rectangle in the z = 0 plane, as a GL_POLYGON."
+    impl.__doc__ = "Draw an axis-aligned rectangle in the z = 0 plane (as Mesa does: one GL_QUADS quad)."
     return entry_point()(impl)
 
 

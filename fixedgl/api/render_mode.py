@@ -118,6 +118,7 @@ def _leave_mode(ctx: Context) -> tuple[int, Any]:
         count = -1 if selection.overflowed else selection.hits
         records = parse_hits(selection.records, selection.hits) if count >= 0 else None
         selection.records, selection.hits = [], 0
+        selection.names.clear()  # as Mesa: the name stack is empty again outside selection
         return count, records
     return 0, 0
 

@@ -33,26 +33,38 @@ from fixedgl.pipeline.vertices import (
 
 @dataclass
 class Emitted:
-    """Primitives ready for the sink, (M, k, ...) arrays; ``source`` orders them."""
+    """Primitives ready for the sink, (M, k, ...) arrays; ``source`` orders them.
+
+    Triangles also carry their back-face colors (two-sided lighting, chosen once the facing of
+    each emitted triangle is known), their boundary edges and whether they start a polygon.
+    """
 
     source: np.ndarray  # (M,) index of the assembled primitive each came from
     window: np.ndarray
     primary: np.ndarray
     secondary: np.ndarray
     texcoords: np.ndarray
+    back_primary: np.ndarray | None = None
+    back_secondary: np.ndarray | None = None
+    edges: np.ndarray | None = None  # (M, 3) bool
+    starts: np.ndarray | None = None  # (M,) bool
+
+    FIELDS = ("source", "window", "primary", "secondary", "texcoords", "back_primary", "back_secondary",
+              "edges", "starts")
+
+    def select(self, index: np.ndarray | slice) -> Emitted:
+        return Emitted(*(None if getattr(self, f) is None else getattr(self, f)[index] for f in self.FIELDS))
 
     @staticmethod
-    def join(parts: list[Emitted]) -> Emitted:
+    def join(parts: list[Emitted]) -> Emitted | None:
         parts = [p for p in parts if len(p.source)]
         if not parts:
-            return Emitted(*(np.zeros((0,)),) * 5)
+            return None
         if len(parts) == 1:
             return parts[0]
-        joined = Emitted(*(np.concatenate([getattr(p, f) for p in parts]) for f in
-                           ("source", "window", "primary", "secondary", "texcoords")))
-        order = np.argsort(joined.source, kind="stable")
-        return Emitted(*(getattr(joined, f)[order] for f in
-                         ("source", "window", "primary", "secondary", "texcoords")))
+        joined = Emitted(*(None if getattr(parts[0], f) is None else
+                           np.concatenate([getattr(p, f) for p in parts]) for f in Emitted.FIELDS))
+        return joined.select(np.argsort(joined.source, kind="stable"))
 
 
 def draw_batch(ctx: Context, batch: VertexBatch) -> None:
@@ -97,33 +109,34 @@ def _gather(values: np.ndarray, index: np.ndarray) -> np.ndarray:
 
 
 def _from_vertices(ctx: Context, verts: Vertices, corners: np.ndarray, source: np.ndarray,
-                   use_back: np.ndarray | None, window: np.ndarray | None = None) -> Emitted:
+                   both_faces: bool = False, window: np.ndarray | None = None) -> Emitted:
     """Unclipped primitives, gathered from the vertex arrays (``window``: already gathered)."""
     colored = np.repeat(corners[:, -1:], corners.shape[1], axis=1) if _flat(ctx) else corners
-    primary = verts.colors[colored, 0]
     separate = ctx.enabled[gl.GL_LIGHTING] and ctx.lighting.model.separate_specular
-    # Without separate specular the secondary color is one constant for the whole batch.
-    secondary = verts.colors[colored, 1] if separate else np.broadcast_to(verts.colors[0, 1], primary.shape)
-    if use_back is not None:
-        back = use_back[:, None, None]
-        primary = np.where(back, verts.colors[colored, 2], primary)
-        if separate:
-            secondary = np.where(back, verts.colors[colored, 3], secondary)
-    return Emitted(source, verts.window[corners] if window is None else window, primary, secondary,
-                   _gather(verts.texcoords, corners))
+
+    def face(primary_column: int) -> tuple[np.ndarray, np.ndarray]:
+        primary = verts.colors[colored, primary_column]
+        # Without separate specular the secondary color is one constant for the whole batch.
+        secondary = (verts.colors[colored, primary_column + 1] if separate
+                     else np.broadcast_to(verts.colors[0, 1], primary.shape))
+        return primary, secondary
+
+    front = face(0)
+    back = face(2) if both_faces else (None, None)
+    return Emitted(source, verts.window[corners] if window is None else window, *front,
+                   _gather(verts.texcoords, corners), *back)
 
 
 def _from_rows(ctx: Context, pieces: list[np.ndarray], source: list[int],
-               use_back: np.ndarray | None) -> Emitted:
+               both_faces: bool = False) -> Emitted:
     """Clipped primitives, from their interpolated attribute rows."""
     if not pieces:
-        return Emitted(*(np.zeros((0,)),) * 5)
+        empty_back = (np.zeros((0, 3, 4)),) * 2 if both_faces else (None, None)
+        return Emitted(*(np.zeros((0,)),) * 5, *empty_back)
     rows = np.array(pieces)
-    back = use_back[:, None, None] if use_back is not None else False
-    primary = np.where(back, rows[:, :, BACK], rows[:, :, FRONT])
-    secondary = np.where(back, rows[:, :, BACK_SECONDARY], rows[:, :, FRONT_SECONDARY])
-    return Emitted(np.array(source), window_coordinates(ctx, rows[:, :, CLIP]), primary, secondary,
-                   rows[:, :, TEXCOORD])
+    back = (rows[:, :, BACK], rows[:, :, BACK_SECONDARY]) if both_faces else (None, None)
+    return Emitted(np.array(source), window_coordinates(ctx, rows[:, :, CLIP]), rows[:, :, FRONT],
+                   rows[:, :, FRONT_SECONDARY], rows[:, :, TEXCOORD], *back)
 
 
 def _clip_rows(ctx: Context, verts: Vertices, corners: np.ndarray) -> np.ndarray:
@@ -136,7 +149,7 @@ def _clip_rows(ctx: Context, verts: Vertices, corners: np.ndarray) -> np.ndarray
 
 def _points(ctx: Context, verts: Vertices, corners: np.ndarray) -> None:
     inside = np.flatnonzero(verts.outcodes[corners[:, 0]] == 0)
-    _emit(ctx, "points", _from_vertices(ctx, verts, corners[inside], inside, None))
+    _emit(ctx, "points", _from_vertices(ctx, verts, corners[inside], inside))
 
 
 def _lines(ctx: Context, verts: Vertices, segments: np.ndarray, planes: list[np.ndarray]) -> None:
@@ -147,25 +160,14 @@ def _lines(ctx: Context, verts: Vertices, segments: np.ndarray, planes: list[np.
         if clipped is not None:
             pieces.append(clipped)
             source.append(int(i))
-    _emit(ctx, "lines", Emitted.join([_from_vertices(ctx, verts, segments[inside], inside, None),
-                                      _from_rows(ctx, pieces, source, None)]))
+    _emit(ctx, "lines", Emitted.join([_from_vertices(ctx, verts, segments[inside], inside),
+                                      _from_rows(ctx, pieces, source)]))
 
 
-def _front_facing(ctx: Context, window: np.ndarray) -> np.ndarray:
-    """Per triangle: front-facing by the sign of its window-space area and glFrontFace.
-    A zero-area triangle is back-facing whichever winding is front (as in Mesa)."""
+def _determinant(window: np.ndarray) -> np.ndarray:
+    """Twice the signed window-space area of each triangle (> 0: counter-clockwise)."""
     x, y = window[..., 0], window[..., 1]
-    det = (x[:, 0] - x[:, 2]) * (y[:, 1] - y[:, 2]) - (y[:, 0] - y[:, 2]) * (x[:, 1] - x[:, 2])
-    return det > 0 if ctx.polygon.front_face == gl.GL_CCW else det < 0
-
-
-def _culled(ctx: Context, front_facing: np.ndarray) -> np.ndarray:
-    if not ctx.enabled[gl.GL_CULL_FACE]:
-        return np.zeros(len(front_facing), dtype=bool)
-    mode = ctx.polygon.cull_face_mode
-    if mode == gl.GL_FRONT_AND_BACK:
-        return np.ones(len(front_facing), dtype=bool)
-    return front_facing if mode == gl.GL_FRONT else ~front_facing
+    return (x[:, 0] - x[:, 2]) * (y[:, 1] - y[:, 2]) - (y[:, 0] - y[:, 2]) * (x[:, 1] - x[:, 2])
 
 
 def _fan(polygon: np.ndarray) -> list[np.ndarray]:
@@ -175,23 +177,15 @@ def _fan(polygon: np.ndarray) -> list[np.ndarray]:
 
 def _triangles(ctx: Context, verts: Vertices, found: assembly.Triangles, edge_flags: np.ndarray,
                planes: list[np.ndarray]) -> None:
-    """Facing and culling are decided per assembled triangle (clipped pieces inherit them);
-    then each triangle is filled, or drawn as its boundary edges or vertices (glPolygonMode)."""
+    """Clip, then decide for each emitted triangle from its own window-space area, as Mesa does:
+    culling (a zero-area triangle counts as back-facing), the two-sided color (zero area takes
+    the front color) and the polygon mode; then fill it or draw its edges or vertices."""
     corners = found.corners
-    window = verts.window[corners]
-    front_facing = _front_facing(ctx, window)
-    culled = _culled(ctx, front_facing)
-    if culled.any():
-        keep = np.flatnonzero(~culled)
-        corners, front_facing, window = corners[keep], front_facing[keep], window[keep]
-    else:
-        keep = slice(None)
     inside, crossing = _split(verts, corners)
     two_sided = _two_sided(ctx)
     # A polygon edge is drawn in line/point mode if it is on the boundary and its first vertex
     # has its edge flag set.
-    boundary = found.edges[keep] & edge_flags[corners]
-    starts = found.starts[keep]
+    boundary = found.edges & edge_flags[corners]
     pieces, source, piece_edges, piece_starts = [], [], [], []
     for i in crossing:
         polygon, edges = clipping.clip_polygon(_clip_rows(ctx, verts, corners[i]), planes, boundary[i])
@@ -202,30 +196,37 @@ def _triangles(ctx: Context, verts: Vertices, found: assembly.Triangles, edge_fl
             # piece k is (p[k+1], p[k+2], p[0]); its last two edges are boundary only at the ends
             piece_edges.append([edges[k + 1], k + 2 == last and edges[last], k == 0 and edges[0]])
             piece_starts.append(k == 0)
-    source_array = np.array(source, dtype=np.intp)
-    emitted = Emitted.join([
-        _from_vertices(ctx, verts, corners[inside], inside, ~front_facing[inside] if two_sided else None,
-                       window[inside]),
-        _from_rows(ctx, pieces, source, ~front_facing[source_array] if two_sided else None),
-    ])
-    facing = front_facing[emitted.source.astype(np.intp)]
-    modes = np.where(facing, ctx.polygon.front_mode, ctx.polygon.back_mode)
+    unclipped = _from_vertices(ctx, verts, corners[inside], inside, two_sided)
+    clipped = _from_rows(ctx, pieces, source, two_sided)
+    # A triangle whose vertices all have the edge flag off is dropped before the unfilled
+    # stage in Mesa, so it restarts no line stipple; one whose edges were all clipped away does.
+    visible = edge_flags[corners].any(axis=1)
+    unclipped.edges, unclipped.starts = boundary[inside], found.starts[inside] & visible[inside]
+    clipped.edges = np.array(piece_edges, dtype=bool).reshape(-1, 3)
+    clipped.starts = np.array(piece_starts, dtype=bool) & visible[np.array(source, dtype=np.intp)]
+    emitted = Emitted.join([unclipped, clipped])
+    if emitted is None:
+        return
+    det = _determinant(emitted.window)
+    counter_clockwise_front = ctx.polygon.front_face == gl.GL_CCW
+    front_facing = det > 0 if counter_clockwise_front else det < 0
+    if ctx.enabled[gl.GL_CULL_FACE]:
+        mode = ctx.polygon.cull_face_mode
+        culled = (np.ones(len(det), dtype=bool) if mode == gl.GL_FRONT_AND_BACK
+                  else front_facing if mode == gl.GL_FRONT else ~front_facing)
+        if culled.any():
+            emitted, det, front_facing = emitted.select(~culled), det[~culled], front_facing[~culled]
+    if two_sided:
+        back = (det < 0 if counter_clockwise_front else det > 0)[:, None, None]
+        emitted.primary = np.where(back, emitted.back_primary, emitted.primary)
+        emitted.secondary = np.where(back, emitted.back_secondary, emitted.secondary)
+    modes = np.where(front_facing, ctx.polygon.front_mode, ctx.polygon.back_mode)
     if np.all(modes == gl.GL_FILL):
         _emit(ctx, "triangles", emitted)
         return
-    # Unfilled polygons are rare and small: walk them one by one, in order.
-    edges_of = dict(zip(inside.tolist(), boundary[inside].tolist()))
-    starts_of = dict(zip(inside.tolist(), starts[inside].tolist()))
-    clipped_edges = iter(zip(piece_edges, piece_starts))
-    crossing_set = set(crossing.tolist())
-    for n, origin in enumerate(emitted.source.astype(int).tolist()):
-        if origin in crossing_set:
-            edges, first = next(clipped_edges)
-        else:
-            edges, first = edges_of[origin], starts_of[origin]
-        one = Emitted(emitted.source[n:n + 1], emitted.window[n:n + 1], emitted.primary[n:n + 1],
-                      emitted.secondary[n:n + 1], emitted.texcoords[n:n + 1])
-        _emit_unfilled(ctx, int(modes[n]), one, np.array(edges, dtype=bool), bool(first))
+    for n in range(len(emitted.source)):  # unfilled polygons are rare and small: one by one
+        one = emitted.select(slice(n, n + 1))
+        _emit_unfilled(ctx, int(modes[n]), one, one.edges[0], bool(one.starts[0]))
 
 
 def _corner(one: Emitted, corners: list[int]) -> Emitted:
@@ -239,8 +240,8 @@ def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, sta
     if mode == gl.GL_FILL:
         _emit(ctx, "triangles", one)
         return
-    if starts_polygon:
-        ctx.feedback.line_reset_pending = True
+    if starts_polygon and mode == gl.GL_LINE:
+        ctx.feedback.line_reset_pending = True  # consumed by the next line record, wherever it is
     if mode == gl.GL_POINT:
         for corner in (0, 1, 2):
             if edges[corner]:
@@ -254,8 +255,8 @@ def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, sta
 TOKENS = {"points": gl.GL_POINT_TOKEN, "lines": gl.GL_LINE_TOKEN, "triangles": gl.GL_POLYGON_TOKEN}
 
 
-def _emit(ctx: Context, kind: str, out: Emitted) -> None:
-    if len(out.source) == 0:
+def _emit(ctx: Context, kind: str, out: Emitted | None) -> None:
+    if out is None or len(out.source) == 0:
         return
     if ctx.render_mode == gl.GL_FEEDBACK:
         count, per_vertex = out.window.shape[:2]
