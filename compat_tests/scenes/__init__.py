@@ -13,6 +13,8 @@ MODULES = (
     "compat_tests.scenes.transforms",
     "compat_tests.scenes.color_material",
     "compat_tests.scenes.attrib",
+    "compat_tests.scenes.feedback",
+    "compat_tests.scenes.selection",
 )
 
 
