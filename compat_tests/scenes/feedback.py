@@ -35,6 +35,9 @@ FEEDBACK_TYPES = ("GL_2D", "GL_3D", "GL_3D_COLOR", "GL_3D_COLOR_TEXTURE", "GL_4D
 
 # Scenes where fixedgl follows the spec and Mesa does not (docs/divergences.md): name -> reason.
 MESA_DIVERGENCES = {
+    "fb_mesa_bug_b_back_color_material": (
+        "Mesa bug B (REFERENCE.md section 2, fixed in Mesa 23.1): two-sided lighting with per-vertex "
+        "back materials (glColorMaterial(GL_BACK, ...)) leaves the back color's G, B, A stale"),
     "fb_size_zero": (
         "Mesa 22.3: glRenderMode(GL_FEEDBACK) with a 0-size buffer sets GL_INVALID_OPERATION and "
         "still enters feedback mode (an erroring command must have no effect)"),
@@ -504,6 +507,19 @@ def _two_sided_color_material(gl: GLModule) -> dict[str, JSON]:
 
 
 register("fb_two_sided_color_material", captures(_two_sided_color_material))
+
+
+def _mesa_bug_b(gl: GLModule) -> dict[str, JSON]:
+    """Per-vertex colors tracked on the back face only: back-facing triangles take the back
+    material, so each vertex's back color follows its own color (the spec), where Mesa 22.3 keeps
+    G, B, A of an earlier vertex (bug B)."""
+    enable_two_sided_lighting(gl)
+    gl.glColorMaterial(gl.GL_BACK, gl.GL_AMBIENT_AND_DIFFUSE)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    return {"capture": feedback(gl, immediate("GL_TRIANGLES", CW + CW))}
+
+
+register("fb_mesa_bug_b_back_color_material", captures(_mesa_bug_b))
 
 
 # --- polygon modes, edge flags, line tokens ----------------------------------------------------
