@@ -1,0 +1,26 @@
+"""``fixedgl.GLU``: the drop-in for ``OpenGL.GLU`` (``from fixedgl.GLU import *`` works as with PyOpenGL).
+
+SGI's libGLU (as Mesa ships it) reimplemented on top of ``fixedgl.GL``:
+
+* matrices: gluPerspective, gluLookAt, gluOrtho2D, gluPickMatrix, multiplied onto the current
+  matrix with GL's matrix commands in float64; gluProject, gluUnProject, gluUnProject4 with
+  PyOpenGL's signatures (optional matrices/viewport read from GL, tuples returned);
+* quadrics: gluNewQuadric, gluDeleteQuadric, gluQuadricNormals, gluQuadricOrientation,
+  gluQuadricDrawStyle, gluQuadricTexture, gluQuadricCallback (GLU_ERROR), gluSphere,
+  gluCylinder, gluDisk, gluPartialDisk, making the same GL calls as libGLU with the same values;
+* gluErrorString, gluGetString, gluCheckExtension;
+* every GLU constant with PyOpenGL's values.
+
+Not implemented: NURBS, the tessellator, mipmap building and image scaling.
+"""
+
+from fixedgl.glu.constants import *  # noqa: F403
+from fixedgl.glu.matrix import (
+    gluLookAt, gluOrtho2D, gluPerspective, gluPickMatrix, gluProject, gluUnProject, gluUnProject4,
+)
+from fixedgl.glu.quadrics import (
+    GLUQuadric, GLUquadric, gluCylinder, gluDeleteQuadric, gluDisk, gluNewQuadric, gluPartialDisk,
+    gluQuadricCallback, gluQuadricDrawStyle, gluQuadricNormals, gluQuadricOrientation,
+    gluQuadricTexture, gluSphere,
+)
+from fixedgl.glu.strings import gluCheckExtension, gluErrorString, gluGetString
