@@ -8,6 +8,7 @@ so errors, Begin/End rules and color-material semantics replay exactly as GL's d
 
 from __future__ import annotations
 
+import builtins  # the GL parameter name ``range`` hides the builtin
 from typing import Any
 
 import numpy as np
@@ -37,15 +38,10 @@ def glGenLists(ctx: Context, range: int) -> int:
         return 0
     used = ctx.lists.reserved | set(ctx.lists.lists)
     first = 1
-    while any(first + i in used for i in _span(count)):
+    while any(first + i in used for i in builtins.range(count)):
         first = max(name for name in used if first <= name < first + count) + 1
-    ctx.lists.reserved.update(first + i for i in _span(count))
+    ctx.lists.reserved.update(first + i for i in builtins.range(count))
     return first
-
-
-def _span(count: int) -> list[int]:
-    """0 .. count - 1 (the parameter names of these calls hide the builtin ``range``)."""
-    return list(np.arange(count).tolist())
 
 
 @entry_point(listable=False)
@@ -131,7 +127,7 @@ def glDeleteLists(ctx: Context, list: int, range: int) -> None:
     first, count = convert.integer("glDeleteLists", list), convert.integer("glDeleteLists", range)
     if count < 0:
         raise invalid_value(f"glDeleteLists: negative range {count}")
-    for name in _span(count):
+    for name in builtins.range(count):
         ctx.lists.lists.pop(first + name, None)
         ctx.lists.reserved.discard(first + name)
 
