@@ -91,7 +91,7 @@ class Context:
 
     # --- color material: the one place current color flows into the material --------------
     def set_current_color(self, rgba: Vec4) -> None:
-        self.current = replace(self.current, color=rgba)
+        self.current = self.current._replace(color=rgba)
         # Inside glBegin/glEnd the tracked terms come from each vertex's color; the material
         # records are brought up to date once, at glEnd.
         if self.enabled[gl.GL_COLOR_MATERIAL] and self.begin_mode is None:

@@ -34,6 +34,8 @@ def numeric_array(call: str, value: Any, expected: str = "numbers") -> np.ndarra
 
 def scalar(call: str, value: Any) -> float:
     """One number (a bool, int, float or 1-element array)."""
+    if type(value) is float or type(value) is int:  # the common case, without numpy
+        return float(value)
     array = numeric_array(call, value, "a number")
     if array.size != 1:
         raise ValueError(f"{call}: expected one number, got {array.size} values")

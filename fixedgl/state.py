@@ -8,6 +8,7 @@ snapshot, and records can serve directly as cache keys. Defaults are GL 2.1 Tabl
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import NamedTuple
 
 from fixedgl import constants as gl
 
@@ -109,9 +110,9 @@ class ColorMaterialState:
         return COLOR_MATERIAL_TERMS[self.mode] if face in FACES[self.face] else ()
 
 
-@dataclass(frozen=True)
-class CurrentState:
-    """Current vertex attributes (GL_CURRENT_BIT)."""
+class CurrentState(NamedTuple):
+    """Current vertex attributes (GL_CURRENT_BIT). A named tuple: glVertex records one per vertex,
+    and glColor / glNormal replace it, so it must be cheap to make (``_replace``)."""
 
     color: Vec4 = WHITE
     secondary_color: Vec4 = BLACK

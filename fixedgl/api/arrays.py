@@ -203,7 +203,7 @@ def glArrayElement(ctx: Context, i: int) -> None:
     if arrays.texcoord.enabled:
         changes["texture_coords"] = tuple(batch.texcoords[0])
     if changes:
-        ctx.current = replace(ctx.current, **changes)
+        ctx.current = ctx.current._replace(**changes)
     if arrays.color.enabled:
         ctx.set_current_color(tuple(batch.colors[0]))  # type: ignore[arg-type]
     if arrays.vertex.enabled and ctx.immediate is not None:

@@ -8,7 +8,6 @@ made by a factory, so the PyOpenGL names exist with their real argument lists.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import replace
 from typing import Any
 
 from fixedgl import convert
@@ -55,12 +54,12 @@ def _store_color(ctx: Context, rgba: tuple[float, ...]) -> None:
 
 
 def _store_normal(ctx: Context, normal: tuple[float, ...]) -> None:
-    ctx.current = replace(ctx.current, normal=normal)
+    ctx.current = ctx.current._replace(normal=normal)
 
 
 def _store_texcoord(ctx: Context, coords: tuple[float, ...]) -> None:
     """Missing coordinates take the defaults of (s, t, r, q) = (0, 0, 0, 1)."""
-    ctx.current = replace(ctx.current, texture_coords=coords + (0.0, 0.0, 0.0, 1.0)[len(coords):])
+    ctx.current = ctx.current._replace(texture_coords=coords + (0.0, 0.0, 0.0, 1.0)[len(coords):])
 
 
 def _variants(prefix: str, sizes: tuple[int, ...], kinds: tuple[str, ...], normalized: bool,

@@ -9,7 +9,6 @@ glEnd.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import replace
 from typing import Any
 
 from fixedgl import constants as gl
@@ -86,12 +85,12 @@ globals().update(VERTEX_FUNCTIONS)
 @entry_point(inside_begin=True)
 def glEdgeFlag(ctx: Context, flag: Any) -> None:
     """Whether following vertices start boundary edges (for glPolygonMode GL_LINE / GL_POINT)."""
-    ctx.current = replace(ctx.current, edge_flag=bool(convert.scalar("glEdgeFlag", flag)))
+    ctx.current = ctx.current._replace(edge_flag=bool(convert.scalar("glEdgeFlag", flag)))
 
 
 @entry_point(inside_begin=True)
 def glEdgeFlagv(ctx: Context, flag: Any) -> None:
-    ctx.current = replace(ctx.current, edge_flag=bool(convert.vector("glEdgeFlagv", flag, 1)[0]))
+    ctx.current = ctx.current._replace(edge_flag=bool(convert.vector("glEdgeFlagv", flag, 1)[0]))
 
 
 def _rect_function(name: str, vector_form: bool) -> Callable[..., None]:
