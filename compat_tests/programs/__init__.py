@@ -1,0 +1,1 @@
+"""Legacy programs run on real Mesa + freeglut (under Xvfb) and under ``fixedgl run``."""
