@@ -23,9 +23,9 @@ def init():
         glLightfv(light, GL_SPECULAR, color)
         glLightf(light, GL_SPOT_CUTOFF, 35.0)
         glLightf(light, GL_SPOT_EXPONENT, 12.0)
-        glLightf(light, GL_CONSTANT_ATTENUATION, 0.6)
-        glLightf(light, GL_LINEAR_ATTENUATION, 0.08)
-        glLightf(light, GL_QUADRATIC_ATTENUATION, 0.02)
+        glLightf(light, GL_CONSTANT_ATTENUATION, 0.3)
+        glLightf(light, GL_LINEAR_ATTENUATION, 0.05)
+        glLightf(light, GL_QUADRATIC_ATTENUATION, 0.01)
     glMaterialfv(GL_FRONT, GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
     glMaterialf(GL_FRONT, GL_SHININESS, 60.0)
 

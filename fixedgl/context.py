@@ -24,6 +24,18 @@ from fixedgl.pipeline.state import (
     SelectionState,
     ViewportState,
 )
+from fixedgl.raster.rasterizer import Rasterizer
+from fixedgl.raster.state import (
+    ColorBufferState,
+    DepthBufferState,
+    LineState,
+    PixelStoreState,
+    PointState,
+    ScissorState,
+    TextureBindings,
+    TextureEnvState,
+)
+from fixedgl.raster.textures import TextureObjects
 from fixedgl.state import (
     CAPABILITIES,
     MAX_MODELVIEW_STACK_DEPTH,
@@ -64,8 +76,19 @@ class Context:
         self.selection = SelectionState()
         self.lists = DisplayLists()
         self.arrays = ClientArrays()
-        # Where GL_RENDER sends rasterizable primitives (the rasterizer); None discards them.
-        self.raster: RasterSink | None = None
+        # Rasterizer state (fixedgl.raster.state) and texture objects.
+        self.color_buffer = ColorBufferState()
+        self.depth_buffer = DepthBufferState()
+        self.scissor = ScissorState(box=(0, 0, width, height))
+        self.point = PointState()
+        self.line = LineState()
+        self.texture_env = TextureEnvState()
+        self.texture_bindings = TextureBindings()
+        self.pixel_store = PixelStoreState()
+        self.textures = TextureObjects()
+        # Where GL_RENDER sends rasterizable primitives: the software rasterizer by default
+        # (a framebuffer of width x height); None discards them.
+        self.raster: RasterSink | None = Rasterizer(self, width, height)
         # Bumped by every change the lighting result depends on; lets callers cache lit results.
         self.version = 0
 
