@@ -1,0 +1,61 @@
+"""The implementation behind :mod:`fixedgl.GLUT`, freeglut 3.4 rewritten in Python.
+
+* :mod:`fixedgl.glut.shapes`: the solids and wireframes of ``fg_geometry.c`` (sphere, cone,
+  cylinder, torus, the platonic solids, the rhombic dodecahedron, the Sierpinski sponge), built
+  with freeglut's float32 arithmetic and drawn with the same vertex arrays and draw calls.
+* :mod:`fixedgl.glut.teapot`: the teapot, teacup and teaspoon (Newell's Bezier patches,
+  ``fg_teapot.c``), data in :mod:`fixedgl.glut.teapot_data`.
+* :mod:`fixedgl.glut.window`: glutInit, windows, callbacks, glutGet/glutSetOption, menus.
+* :mod:`fixedgl.glut.loop`: glutMainLoop and its *drivers*: :class:`~fixedgl.glut.loop.HeadlessDriver`
+  (the default; no display needed) and the glfw window of :mod:`fixedgl.glut.glfw_driver`.
+* :mod:`fixedgl.glut.fonts`: the font handles and the text functions (accepted, not drawn).
+* :mod:`fixedgl.glut.recording`: :class:`~fixedgl.glut.recording.ArrayRecorder`, a stand-in GL
+  module that records the vertex-array calls the shapes make.
+
+GLUT is a client of GL: the shapes (and the default reshape's glViewport) call the GL module
+returned by :func:`target` (``fixedgl.GL`` unless replaced), looked up at each call, so the calls
+can be recorded::
+
+    from fixedgl.glut import drawing_to
+    from fixedgl.glut.recording import ArrayRecorder
+
+    with drawing_to(ArrayRecorder()) as gl:
+        glutSolidTorus(0.3, 1.0, 8, 16)
+    gl.draws()          # what freeglut would have sent to GL: arrays and draw calls
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any, TypeVar
+
+T = TypeVar("T")
+
+_override: Any = None
+
+
+class GLUTError(RuntimeError):
+    """A call freeglut rejects with ``fgError`` (and then exits the process): glutCreateWindow
+    before glutInit, a window function with no current window, a window without display
+    callback. fixedgl raises instead of exiting; the message is freeglut's."""
+
+
+def target() -> Any:
+    """The GL module GLUT calls into: ``fixedgl.GL``, or the stand-in set by :func:`drawing_to`."""
+    if _override is not None:
+        return _override
+    import fixedgl.GL
+
+    return fixedgl.GL
+
+
+@contextmanager
+def drawing_to(module: T) -> Iterator[T]:
+    """Make GLUT call ``module`` (anything with the GL functions GLUT uses) inside the block."""
+    global _override
+    previous, _override = _override, module
+    try:
+        yield module
+    finally:
+        _override = previous
