@@ -29,6 +29,7 @@ from fixedgl.api.render_mode import (
     glFeedbackBuffer, glInitNames, glLoadName, glPassThrough, glPopName, glPushName, glRenderMode,
     glSelectBuffer,
 )
+from fixedgl.api.strings import glGetString
 from fixedgl.api.textures import *  # noqa: F403
 from fixedgl.api.viewport import glClipPlane, glDepthRange, glGetClipPlane, glPolygonMode, glViewport
 from fixedgl.api.queries import glGetBooleanv, glGetDoublev, glGetError, glGetFloatv, glGetIntegerv

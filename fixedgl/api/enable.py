@@ -39,6 +39,10 @@ def glDisable(ctx: Context, cap: int) -> None:
 
 @entry_point(on_error=gl.GL_FALSE, listable=False)
 def glIsEnabled(ctx: Context, cap: int) -> int:
+    """Also answers for the client arrays (GL_VERTEX_ARRAY ...), as GL allows."""
+    client_arrays = ctx.arrays.by_capability()
+    if cap in client_arrays:
+        return gl.GL_TRUE if client_arrays[cap].enabled else gl.GL_FALSE
     return gl.GL_TRUE if ctx.enabled[_capability(cap)] else gl.GL_FALSE
 
 
