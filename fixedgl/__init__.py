@@ -20,7 +20,7 @@ ERROR_CHECKING = True
 
 __all__ = [
     "Context", "ERROR_CHECKING", "GLError", "Lit", "PLAN_CACHE_STATS", "PRECISIONS",
-    "current_context", "default_context", "light", "make_current", "state_key",
+    "current_context", "default_context", "image", "light", "make_current", "save_png", "state_key",
 ]
 
 
@@ -33,3 +33,18 @@ def light(vertices: Any, normals: Any = None, colors: Any = None, *, precision: 
     arrays. ``precision="float64"`` runs the reference evaluator.
     """
     return current_context().light(vertices, normals, colors, precision=precision)
+
+
+def image(ctx: Context | None = None) -> Any:
+    """The current (or given) context's frame: (height, width, 4) uint8 RGBA, top row first."""
+    raster = (ctx or current_context()).raster
+    if raster is None or not hasattr(raster, "image"):
+        raise RuntimeError("this fixedgl context has no framebuffer")
+    return raster.image()
+
+
+def save_png(path: Any, ctx: Context | None = None) -> None:
+    """Write the current (or given) context's frame to ``path`` as an RGBA PNG (needs Pillow)."""
+    from PIL import Image
+
+    Image.fromarray(image(ctx)).save(path, format="PNG")

@@ -2,8 +2,8 @@
 
 Each group is a pair (save, restore). State records are immutable, so saving is taking
 references; only the enable table and the matrix mode need copying. Bits of groups fixedgl does
-not keep yet (e.g. GL_COLOR_BUFFER_BIT before the rasterizer exists) are accepted and ignored,
-so GL_ALL_ATTRIB_BITS works.
+not keep (e.g. GL_FOG_BIT, GL_STENCIL_BUFFER_BIT) are accepted and ignored, so
+GL_ALL_ATTRIB_BITS works.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from fixedgl import convert
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import GLFailure
+from fixedgl.raster.textures import TextureParams
 from fixedgl.state import (
     LIGHTING_CAPABILITIES,
     MAX_ATTRIB_STACK_DEPTH,
@@ -24,6 +25,12 @@ from fixedgl.state import (
     TRANSFORM_CAPABILITIES,
     LightingState,
 )
+
+COLOR_BUFFER_CAPABILITIES = frozenset(
+    {gl.GL_BLEND, gl.GL_ALPHA_TEST, gl.GL_DITHER, gl.GL_COLOR_LOGIC_OP, gl.GL_INDEX_LOGIC_OP})
+TEXTURE_CAPABILITIES = frozenset(
+    {gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_3D, gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_GEN_S,
+     gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_GEN_Q})
 
 
 @dataclass(frozen=True)
@@ -74,6 +81,41 @@ def _set_attr(name: str) -> Callable[[Context, Any], None]:
     return lambda ctx, value: setattr(ctx, name, value)
 
 
+def _set_attrs(*names: str) -> tuple[Callable[[Context], Any], Callable[[Context, Any], None]]:
+    """Save and restore the (immutable) records ``names`` of the context together."""
+
+    def save(ctx: Context) -> tuple[Any, ...]:
+        return tuple(getattr(ctx, name) for name in names)
+
+    def restore(ctx: Context, saved: tuple[Any, ...]) -> None:
+        for name, value in zip(names, saved):
+            setattr(ctx, name, value)
+
+    return save, restore
+
+
+TexturingState = tuple[Any, Any, dict[tuple[int, int], TextureParams]]
+
+
+def _save_texturing(ctx: Context) -> TexturingState:
+    """Bindings, environment, and the parameters of every bound texture object."""
+    params = {(target, name): ctx.textures.get(target, name).params
+              for target, name in ctx.texture_bindings.bound}
+    return ctx.texture_bindings, ctx.texture_env, params
+
+
+def _restore_texturing(ctx: Context, saved: TexturingState) -> None:
+    bindings, env, params = saved
+    for (target, name), value in params.items():
+        if name == 0 or name in ctx.textures.objects:  # objects deleted since stay deleted
+            ctx.textures.get(target, name).params = value
+    for target, name in bindings.bound:
+        if name != 0 and name not in ctx.textures.objects:
+            bindings = bindings.with_binding(target, 0)
+    ctx.texture_bindings = bindings
+    ctx.texture_env = env
+
+
 GROUPS: dict[int, AttribGroup] = {
     gl.GL_CURRENT_BIT: AttribGroup(lambda ctx: ctx.current, _set_attr("current")),
     gl.GL_ENABLE_BIT: AttribGroup(*_enables(None)),
@@ -85,6 +127,12 @@ GROUPS: dict[int, AttribGroup] = {
     gl.GL_VIEWPORT_BIT: AttribGroup(lambda ctx: ctx.viewport, _set_attr("viewport")),
     gl.GL_POLYGON_BIT: _with_enables(POLYGON_CAPABILITIES, lambda ctx: ctx.polygon,
                                      _set_attr("polygon")),
+    gl.GL_COLOR_BUFFER_BIT: _with_enables(COLOR_BUFFER_CAPABILITIES, *_set_attrs("color_buffer")),
+    gl.GL_DEPTH_BUFFER_BIT: _with_enables(frozenset({gl.GL_DEPTH_TEST}), *_set_attrs("depth_buffer")),
+    gl.GL_SCISSOR_BIT: _with_enables(frozenset({gl.GL_SCISSOR_TEST}), *_set_attrs("scissor")),
+    gl.GL_POINT_BIT: _with_enables(frozenset({gl.GL_POINT_SMOOTH}), *_set_attrs("point")),
+    gl.GL_LINE_BIT: _with_enables(frozenset({gl.GL_LINE_SMOOTH, gl.GL_LINE_STIPPLE}), *_set_attrs("line")),
+    gl.GL_TEXTURE_BIT: _with_enables(TEXTURE_CAPABILITIES, _save_texturing, _restore_texturing),
 }
 
 

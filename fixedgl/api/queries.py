@@ -20,6 +20,15 @@ from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum
 from fixedgl.pipeline.state import MAX_LIST_NESTING, MAX_NAME_STACK_DEPTH
+from fixedgl.raster.state import (
+    COLOR_BITS,
+    DEPTH_BITS,
+    LINE_WIDTH_RANGE,
+    MAX_TEXTURE_SIZE,
+    POINT_SIZE_RANGE,
+    SIZE_GRANULARITY,
+    TARGET_BINDINGS,
+)
 from fixedgl.state import (
     CAPABILITIES,
     MAX_ATTRIB_STACK_DEPTH,
@@ -97,6 +106,46 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     **{cap: ((lambda c, cap=cap: c.arrays.by_capability()[cap].enabled), "exact")
        for cap in (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_COLOR_ARRAY, gl.GL_TEXTURE_COORD_ARRAY,
                    gl.GL_EDGE_FLAG_ARRAY)},
+    # Rasterizer, framebuffer and texture state (fixedgl.raster.state).
+    gl.GL_COLOR_CLEAR_VALUE: (lambda c: c.color_buffer.clear_color, "mapped"),
+    gl.GL_COLOR_WRITEMASK: (lambda c: c.color_buffer.color_mask, "exact"),
+    gl.GL_ALPHA_TEST_FUNC: (lambda c: c.color_buffer.alpha_func, "exact"),
+    gl.GL_ALPHA_TEST_REF: (lambda c: c.color_buffer.alpha_ref, "mapped"),
+    gl.GL_BLEND_SRC: (lambda c: c.color_buffer.blend_src, "exact"),
+    gl.GL_BLEND_DST: (lambda c: c.color_buffer.blend_dst, "exact"),
+    gl.GL_BLEND_SRC_RGB: (lambda c: c.color_buffer.blend_src, "exact"),
+    gl.GL_BLEND_DST_RGB: (lambda c: c.color_buffer.blend_dst, "exact"),
+    gl.GL_BLEND_SRC_ALPHA: (lambda c: c.color_buffer.blend_src, "exact"),
+    gl.GL_BLEND_DST_ALPHA: (lambda c: c.color_buffer.blend_dst, "exact"),
+    gl.GL_BLEND_COLOR: (lambda c: c.color_buffer.blend_color, "mapped"),
+    gl.GL_DEPTH_CLEAR_VALUE: (lambda c: c.depth_buffer.clear, "mapped"),
+    gl.GL_DEPTH_FUNC: (lambda c: c.depth_buffer.func, "exact"),
+    gl.GL_DEPTH_WRITEMASK: (lambda c: c.depth_buffer.mask, "exact"),
+    gl.GL_SCISSOR_BOX: (lambda c: c.scissor.box, "exact"),
+    gl.GL_POINT_SIZE: (lambda c: c.point.size, "rounded"),
+    gl.GL_POINT_SIZE_RANGE: (lambda c: POINT_SIZE_RANGE, "rounded"),
+    gl.GL_POINT_SIZE_GRANULARITY: (lambda c: SIZE_GRANULARITY, "rounded"),
+    gl.GL_ALIASED_POINT_SIZE_RANGE: (lambda c: POINT_SIZE_RANGE, "rounded"),
+    gl.GL_LINE_WIDTH: (lambda c: c.line.width, "rounded"),
+    gl.GL_LINE_WIDTH_RANGE: (lambda c: LINE_WIDTH_RANGE, "rounded"),
+    gl.GL_LINE_WIDTH_GRANULARITY: (lambda c: SIZE_GRANULARITY, "rounded"),
+    gl.GL_ALIASED_LINE_WIDTH_RANGE: (lambda c: LINE_WIDTH_RANGE, "rounded"),
+    gl.GL_MAX_TEXTURE_SIZE: (lambda c: MAX_TEXTURE_SIZE, "exact"),
+    **{binding: ((lambda c, target=target: c.texture_bindings.name(target)), "exact")
+       for target, binding in TARGET_BINDINGS.items()},
+    gl.GL_PACK_ALIGNMENT: (lambda c: c.pixel_store.pack_alignment, "exact"),
+    gl.GL_UNPACK_ALIGNMENT: (lambda c: c.pixel_store.unpack_alignment, "exact"),
+    gl.GL_PACK_ROW_LENGTH: (lambda c: c.pixel_store.pack_row_length, "exact"),
+    gl.GL_UNPACK_ROW_LENGTH: (lambda c: c.pixel_store.unpack_row_length, "exact"),
+    gl.GL_PACK_SKIP_ROWS: (lambda c: c.pixel_store.pack_skip_rows, "exact"),
+    gl.GL_UNPACK_SKIP_ROWS: (lambda c: c.pixel_store.unpack_skip_rows, "exact"),
+    gl.GL_PACK_SKIP_PIXELS: (lambda c: c.pixel_store.pack_skip_pixels, "exact"),
+    gl.GL_UNPACK_SKIP_PIXELS: (lambda c: c.pixel_store.unpack_skip_pixels, "exact"),
+    **{bits: ((lambda c: COLOR_BITS), "exact")
+       for bits in (gl.GL_RED_BITS, gl.GL_GREEN_BITS, gl.GL_BLUE_BITS, gl.GL_ALPHA_BITS)},
+    gl.GL_DEPTH_BITS: (lambda c: DEPTH_BITS, "exact"),
+    gl.GL_STENCIL_BITS: (lambda c: 0, "exact"),
+    gl.GL_DOUBLEBUFFER: (lambda c: False, "exact"),
 } | {cap: ((lambda c, cap=cap: c.enabled[cap]), "exact") for cap in CAPABILITIES}
 
 

@@ -1,0 +1,340 @@
+"""Texture objects, texture images and sampling (GL 2.1 section 3.8), for 2D textures.
+
+A texture image is stored in its *base* internal format, expanded to RGBA float32 texels
+(L as (L, L, L, 1), LA as (L, L, L, A), I as (I, I, I, I), ALPHA as (0, 0, 0, A)), quantized to
+8 bits per component as Mesa stores the unsized and 8-bit internal formats. Rows are stored
+bottom first (row 0 is t = 0), as GL specifies them.
+
+Sampling implements the minification/magnification switch, NEAREST and LINEAR filtering, the
+four mipmap filters (level of detail per fragment when the rasterizer provides one), and the wrap
+modes REPEAT, MIRRORED_REPEAT, CLAMP, CLAMP_TO_EDGE and CLAMP_TO_BORDER. :func:`apply_env`
+is the texture environment (Table 3.22: REPLACE, MODULATE, DECAL, BLEND, ADD).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fixedgl import constants as gl
+
+Vec4 = tuple[float, float, float, float]
+
+MIPMAP_FILTERS = (gl.GL_NEAREST_MIPMAP_NEAREST, gl.GL_LINEAR_MIPMAP_NEAREST,
+                  gl.GL_NEAREST_MIPMAP_LINEAR, gl.GL_LINEAR_MIPMAP_LINEAR)
+MIN_FILTERS = (gl.GL_NEAREST, gl.GL_LINEAR, *MIPMAP_FILTERS)
+MAG_FILTERS = (gl.GL_NEAREST, gl.GL_LINEAR)
+WRAP_MODES = (gl.GL_REPEAT, gl.GL_CLAMP, gl.GL_CLAMP_TO_EDGE, gl.GL_CLAMP_TO_BORDER,
+              gl.GL_MIRRORED_REPEAT)
+ENV_MODES = (gl.GL_MODULATE, gl.GL_REPLACE, gl.GL_DECAL, gl.GL_BLEND, gl.GL_ADD)
+
+# Internal formats accepted by glTexImage2D, by the base format they select (Table 3.16).
+BASE_FORMATS: dict[int, int] = {
+    1: gl.GL_LUMINANCE, 2: gl.GL_LUMINANCE_ALPHA, 3: gl.GL_RGB, 4: gl.GL_RGBA,
+    **{f: gl.GL_ALPHA for f in (gl.GL_ALPHA, gl.GL_ALPHA4, gl.GL_ALPHA8, gl.GL_ALPHA12, gl.GL_ALPHA16)},
+    **{f: gl.GL_LUMINANCE for f in (gl.GL_LUMINANCE, gl.GL_LUMINANCE4, gl.GL_LUMINANCE8,
+                                    gl.GL_LUMINANCE12, gl.GL_LUMINANCE16)},
+    **{f: gl.GL_LUMINANCE_ALPHA for f in (gl.GL_LUMINANCE_ALPHA, gl.GL_LUMINANCE4_ALPHA4,
+                                          gl.GL_LUMINANCE6_ALPHA2, gl.GL_LUMINANCE8_ALPHA8,
+                                          gl.GL_LUMINANCE12_ALPHA4, gl.GL_LUMINANCE12_ALPHA12,
+                                          gl.GL_LUMINANCE16_ALPHA16)},
+    **{f: gl.GL_INTENSITY for f in (gl.GL_INTENSITY, gl.GL_INTENSITY4, gl.GL_INTENSITY8,
+                                    gl.GL_INTENSITY12, gl.GL_INTENSITY16)},
+    **{f: gl.GL_RGB for f in (gl.GL_RGB, gl.GL_R3_G3_B2, gl.GL_RGB4, gl.GL_RGB5, gl.GL_RGB8,
+                              gl.GL_RGB10, gl.GL_RGB12, gl.GL_RGB16)},
+    **{f: gl.GL_RGBA for f in (gl.GL_RGBA, gl.GL_RGBA2, gl.GL_RGBA4, gl.GL_RGB5_A1, gl.GL_RGBA8,
+                               gl.GL_RGB10_A2, gl.GL_RGBA12, gl.GL_RGBA16)},
+}
+HAS_COLOR = frozenset({gl.GL_LUMINANCE, gl.GL_LUMINANCE_ALPHA, gl.GL_INTENSITY, gl.GL_RGB, gl.GL_RGBA})
+HAS_ALPHA = frozenset({gl.GL_ALPHA, gl.GL_LUMINANCE_ALPHA, gl.GL_INTENSITY, gl.GL_RGBA})
+
+
+@dataclass(frozen=True)
+class TextureParams:
+    """glTexParameter state of one texture object (saved by GL_TEXTURE_BIT for bound objects)."""
+
+    min_filter: int = gl.GL_NEAREST_MIPMAP_LINEAR
+    mag_filter: int = gl.GL_LINEAR
+    wrap_s: int = gl.GL_REPEAT
+    wrap_t: int = gl.GL_REPEAT
+    wrap_r: int = gl.GL_REPEAT
+    border_color: Vec4 = (0.0, 0.0, 0.0, 0.0)
+    priority: float = 1.0
+    generate_mipmap: bool = False
+    # Stored and queried; sampling always uses levels 0..q (GL's defaults for these).
+    min_lod: float = -1000.0
+    max_lod: float = 1000.0
+    base_level: int = 0
+    max_level: int = 1000
+
+
+@dataclass(frozen=True)
+class TextureImage:
+    """One mipmap level: RGBA texels (height, width, 4) float32, bottom row first."""
+
+    width: int
+    height: int
+    internal_format: int
+    base_format: int
+    texels: np.ndarray
+
+
+@dataclass
+class TextureObject:
+    name: int
+    target: int | None = None  # fixed by the first glBindTexture
+    params: TextureParams = field(default_factory=TextureParams)
+    levels: dict[int, TextureImage] = field(default_factory=dict)
+
+    def complete(self) -> bool:
+        """Whether texturing with this object is possible (GL 2.1 section 3.8.10)."""
+        base = self.levels.get(0)
+        if base is None or base.width == 0 or base.height == 0:
+            return False
+        if self.params.min_filter not in MIPMAP_FILTERS:
+            return True
+        for level in range(1, mip_levels(base.width, base.height)):
+            image = self.levels.get(level)
+            expected = (max(base.width >> level, 1), max(base.height >> level, 1))
+            if image is None or (image.width, image.height) != expected or \
+                    image.internal_format != base.internal_format:
+                return False
+        return True
+
+
+def mip_levels(width: int, height: int) -> int:
+    """The number of levels of a complete mipmap pyramid over a ``width`` x ``height`` base."""
+    return int(max(width, height)).bit_length()
+
+
+class TextureObjects:
+    """The texture objects of a context; name 0 is the default texture of each target."""
+
+    def __init__(self) -> None:
+        self.objects: dict[int, TextureObject] = {}
+        self.defaults: dict[int, TextureObject] = {}
+        self.reserved: set[int] = set()
+        self._next = 1
+
+    def generate(self, count: int) -> list[int]:
+        names = list(range(self._next, self._next + count))
+        self._next += count
+        self.reserved.update(names)
+        return names
+
+    def bind(self, target: int, name: int) -> TextureObject:
+        """The object ``name`` for ``target``, created on first bind (the caller checks the target)."""
+        if name == 0:
+            return self.defaults.setdefault(target, TextureObject(0, target))
+        texture = self.objects.get(name)
+        if texture is None:
+            texture = self.objects[name] = TextureObject(name)
+            self.reserved.add(name)
+            self._next = max(self._next, name + 1)
+        texture.target = target
+        return texture
+
+    def get(self, target: int, name: int) -> TextureObject:
+        return self.bind(target, 0) if name == 0 else self.objects[name]
+
+    def delete(self, name: int) -> None:
+        self.objects.pop(name, None)
+        self.reserved.discard(name)
+
+
+# --- image conversion -------------------------------------------------------------------------
+
+def quantize8(values: np.ndarray) -> np.ndarray:
+    """Round [0, 1] values to the nearest 8-bit unorm level (what an RGBA8 texture stores)."""
+    return (np.rint(np.clip(values, 0.0, 1.0) * 255.0) / 255.0).astype(np.float32)
+
+
+def to_internal(rgba: np.ndarray, base_format: int) -> np.ndarray:
+    """RGBA groups (GL's conversion of the client data) to the base format's texels (Table 3.15)."""
+    r, a = rgba[..., 0:1], rgba[..., 3:4]
+    ones = np.ones_like(r)
+    if base_format == gl.GL_ALPHA:
+        texels = np.concatenate([0 * r, 0 * r, 0 * r, a], axis=-1)
+    elif base_format == gl.GL_LUMINANCE:
+        texels = np.concatenate([r, r, r, ones], axis=-1)
+    elif base_format == gl.GL_LUMINANCE_ALPHA:
+        texels = np.concatenate([r, r, r, a], axis=-1)
+    elif base_format == gl.GL_INTENSITY:
+        texels = np.concatenate([r, r, r, r], axis=-1)
+    elif base_format == gl.GL_RGB:
+        texels = np.concatenate([rgba[..., :3], ones], axis=-1)
+    else:
+        texels = rgba
+    return quantize8(texels)
+
+
+def generate_mipmaps(texture: TextureObject) -> None:
+    """Levels 1..q from level 0 by 2x2 box filtering (GL_GENERATE_MIPMAP)."""
+    image = texture.levels[0]
+    for level in range(1, mip_levels(image.width, image.height)):
+        texels = image.texels.astype(np.float64)
+        if texels.shape[0] > 1:
+            texels = 0.5 * (texels[0:-1:2] + texels[1::2])
+        if texels.shape[1] > 1:
+            texels = 0.5 * (texels[:, 0:-1:2] + texels[:, 1::2])
+        image = TextureImage(max(image.width >> 1, 1), max(image.height >> 1, 1), image.internal_format,
+                             image.base_format, quantize8(texels))
+        texture.levels[level] = image
+
+
+# --- sampling ---------------------------------------------------------------------------------
+
+def _mirror(coord: np.ndarray) -> np.ndarray:
+    whole = np.floor(coord)
+    fraction = coord - whole
+    return np.where(np.mod(whole, 2) == 0, fraction, 1.0 - fraction)
+
+
+def _nearest_index(coord: np.ndarray, size: int, wrap: int) -> tuple[np.ndarray, np.ndarray | None]:
+    """Texel indices for NEAREST along one axis, and where the border color is used instead."""
+    if wrap == gl.GL_REPEAT:
+        return np.mod(np.floor(coord * size), size).astype(np.intp), None
+    if wrap == gl.GL_MIRRORED_REPEAT:
+        coord = _mirror(coord)
+    elif wrap in (gl.GL_CLAMP, gl.GL_CLAMP_TO_EDGE):
+        coord = np.clip(coord, 0.0, 1.0)
+    index = np.floor(coord * size)
+    if wrap == gl.GL_CLAMP_TO_BORDER:
+        border = (index < 0) | (index >= size)
+        return np.clip(index, 0, size - 1).astype(np.intp), border
+    return np.clip(index, 0, size - 1).astype(np.intp), None
+
+
+def _linear_indices(coord: np.ndarray, size: int, wrap: int
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None, np.ndarray | None]:
+    """The two texel indices and the weight of the second for LINEAR along one axis, and where
+    each falls on the border (GL_CLAMP, GL_CLAMP_TO_BORDER)."""
+    if wrap == gl.GL_MIRRORED_REPEAT:
+        coord = _mirror(coord)
+    elif wrap == gl.GL_CLAMP:
+        coord = np.clip(coord, 0.0, 1.0)
+    elif wrap == gl.GL_CLAMP_TO_EDGE:
+        coord = np.clip(coord, 0.5 / size, 1.0 - 0.5 / size)
+    elif wrap == gl.GL_CLAMP_TO_BORDER:
+        coord = np.clip(coord, -0.5 / size, 1.0 + 0.5 / size)
+    u = coord * size - 0.5
+    first = np.floor(u)
+    weight = u - first
+    i0, i1 = first.astype(np.intp), first.astype(np.intp) + 1
+    if wrap == gl.GL_REPEAT:
+        return np.mod(i0, size), np.mod(i1, size), weight, None, None
+    border0 = border1 = None
+    if wrap in (gl.GL_CLAMP, gl.GL_CLAMP_TO_BORDER):
+        border0, border1 = (i0 < 0) | (i0 >= size), (i1 < 0) | (i1 >= size)
+    return np.clip(i0, 0, size - 1), np.clip(i1, 0, size - 1), weight, border0, border1
+
+
+def _fetch(image: TextureImage, i: np.ndarray, j: np.ndarray, border: np.ndarray | None,
+           border_color: np.ndarray) -> np.ndarray:
+    texels = image.texels[j, i]
+    if border is not None and border.any():
+        texels = np.where(border[:, None], border_color, texels)
+    return texels
+
+
+def _either(a: np.ndarray | None, b: np.ndarray | None) -> np.ndarray | None:
+    if a is None:
+        return b
+    return a if b is None else a | b
+
+
+def sample_level(image: TextureImage, s: np.ndarray, t: np.ndarray, linear: bool,
+                 params: TextureParams) -> np.ndarray:
+    """Filter one level at (s, t): (n, 4) float32 texel colors."""
+    border_color = np.asarray(params.border_color, dtype=np.float32)
+    if not linear:
+        i, border_i = _nearest_index(s, image.width, params.wrap_s)
+        j, border_j = _nearest_index(t, image.height, params.wrap_t)
+        return _fetch(image, i, j, _either(border_i, border_j), border_color)
+    i0, i1, alpha, bi0, bi1 = _linear_indices(s, image.width, params.wrap_s)
+    j0, j1, beta, bj0, bj1 = _linear_indices(t, image.height, params.wrap_t)
+    alpha, beta = alpha[:, None].astype(np.float32), beta[:, None].astype(np.float32)
+    t00 = _fetch(image, i0, j0, _either(bi0, bj0), border_color)
+    t10 = _fetch(image, i1, j0, _either(bi1, bj0), border_color)
+    t01 = _fetch(image, i0, j1, _either(bi0, bj1), border_color)
+    t11 = _fetch(image, i1, j1, _either(bi1, bj1), border_color)
+    return ((1 - alpha) * (1 - beta) * t00 + alpha * (1 - beta) * t10
+            + (1 - alpha) * beta * t01 + alpha * beta * t11)
+
+
+def sample(texture: TextureObject, s: np.ndarray, t: np.ndarray, lod: np.ndarray | None) -> np.ndarray:
+    """Texel colors of a complete texture at (s, t) with level of detail ``lod`` (None: 0, i.e.
+    magnification); (n, 4) float32."""
+    params = texture.params
+    base = texture.levels[0]
+    n = len(s)
+    lod = np.zeros(n) if lod is None else lod
+    # Magnification where lod <= c (GL 2.1 section 3.8.8).
+    c = 0.5 if params.mag_filter == gl.GL_LINEAR and params.min_filter in (
+        gl.GL_NEAREST_MIPMAP_NEAREST, gl.GL_NEAREST_MIPMAP_LINEAR) else 0.0
+    magnify = lod <= c
+    result = np.empty((n, 4), dtype=np.float32)
+    if magnify.any():
+        m = np.flatnonzero(magnify)
+        result[m] = sample_level(base, s[m], t[m], params.mag_filter == gl.GL_LINEAR, params)
+    minify = np.flatnonzero(~magnify)
+    if len(minify) == 0:
+        return result
+    min_filter = params.min_filter
+    if min_filter in (gl.GL_NEAREST, gl.GL_LINEAR):
+        result[minify] = sample_level(base, s[minify], t[minify], min_filter == gl.GL_LINEAR, params)
+        return result
+    linear = min_filter in (gl.GL_LINEAR_MIPMAP_NEAREST, gl.GL_LINEAR_MIPMAP_LINEAR)
+    top = mip_levels(base.width, base.height) - 1
+    lam = lod[minify]
+    if min_filter in (gl.GL_NEAREST_MIPMAP_NEAREST, gl.GL_LINEAR_MIPMAP_NEAREST):
+        level = np.where(lam <= 0.5, 0, np.ceil(lam + 0.5) - 1)
+        result[minify] = _by_level(texture, np.clip(level, 0, top).astype(int), s[minify], t[minify],
+                                   linear)
+        return result
+    first = np.clip(np.floor(lam), 0, top).astype(int)
+    second = np.minimum(first + 1, top)
+    weight = np.where(lam >= top, 0.0, lam - np.floor(lam))[:, None].astype(np.float32)
+    a = _by_level(texture, first, s[minify], t[minify], linear)
+    b = _by_level(texture, second, s[minify], t[minify], linear)
+    result[minify] = (1 - weight) * a + weight * b
+    return result
+
+
+def _by_level(texture: TextureObject, levels: np.ndarray, s: np.ndarray, t: np.ndarray,
+              linear: bool) -> np.ndarray:
+    out = np.empty((len(s), 4), dtype=np.float32)
+    for level in np.unique(levels).tolist():
+        where = np.flatnonzero(levels == level)
+        out[where] = sample_level(texture.levels[level], s[where], t[where], linear, texture.params)
+    return out
+
+
+def apply_env(mode: int, base_format: int, fragment: np.ndarray, texel: np.ndarray,
+              env_color: Vec4) -> np.ndarray:
+    """The texture environment function (GL 2.1 Table 3.22): the textured fragment color."""
+    cf, af = fragment[:, :3], fragment[:, 3:]
+    ct, at = texel[:, :3], texel[:, 3:]
+    color, alpha = base_format in HAS_COLOR, base_format in HAS_ALPHA
+    if mode == gl.GL_REPLACE:
+        rgb, a = (ct if color else cf), (at if alpha else af)
+    elif mode == gl.GL_MODULATE:
+        rgb, a = (cf * ct if color else cf), (af * at if alpha else af)
+    elif mode == gl.GL_DECAL:
+        rgb = cf * (1 - at) + ct * at if base_format in (gl.GL_RGB, gl.GL_RGBA) else cf
+        a = af
+    elif mode == gl.GL_BLEND:
+        cc = np.asarray(env_color, dtype=np.float32)
+        rgb = cf * (1 - ct) + cc[:3] * ct if color else cf
+        if base_format == gl.GL_INTENSITY:
+            a = af * (1 - at) + cc[3] * at
+        else:
+            a = af * at if alpha else af
+    else:  # GL_ADD
+        rgb = np.minimum(cf + ct, 1.0) if color else cf
+        if base_format == gl.GL_INTENSITY:
+            a = np.minimum(af + at, 1.0)
+        else:
+            a = af * at if alpha else af
+    return np.concatenate([rgb, a], axis=1).astype(np.float32)
