@@ -20,11 +20,7 @@ SCENES = pixel_scenes.PIXEL_SCENES
 FIGURES: dict[str, tuple[float, float, int]] = {}
 
 # Disagreements where fixedgl is wrong and not yet fixed: strict xfail, so a fix is noticed.
-FIXEDGL_OPEN_BUGS: dict[str, str] = {
-    "px_smooth_quads": "the geometry pipeline splits GL_QUADS as (v0, v1, v3), (v1, v2, v3) (Mesa's "
-                       "feedback order) also for rasterization, where llvmpipe uses (v0, v1, v2), "
-                       "(v0, v2, v3): smooth colors differ (fixedgl/pipeline/assembly.py)",
-}
+FIXEDGL_OPEN_BUGS: dict[str, str] = {}
 
 
 def _param(scene: Scene) -> object:

@@ -32,6 +32,7 @@ class Triangles:
     corners: np.ndarray  # (T, 3) vertex indices; the third is the provoking vertex
     edges: np.ndarray  # (T, 3) bool: edge i (corner i to corner i+1) lies on the polygon's boundary
     starts: np.ndarray  # (T,) bool: the first triangle of a polygon (restarts the line stipple)
+    provoking: np.ndarray  # (T,) the vertex whose colors flat shading gives the triangle
 
 
 def points(count: int) -> np.ndarray:
@@ -54,19 +55,28 @@ def lines(mode: int, count: int) -> Lines:
     return Lines(segments, resets)
 
 
-def _triangles(rows: list[np.ndarray], edges: list[np.ndarray], per_polygon: int = 1) -> Triangles:
-    """``per_polygon``: triangles each polygon was split into (0: one polygon for the batch)."""
+def _triangles(rows: list[np.ndarray], edges: list[np.ndarray], per_polygon: int = 1,
+               provoking: np.ndarray | None = None) -> Triangles:
+    """``per_polygon``: triangles each polygon was split into (0: one polygon for the batch);
+    ``provoking``: the provoking vertices when they are not the triangles' last corners."""
     if not rows or len(rows[0]) == 0:
+        empty = np.zeros(0, dtype=np.intp)
         return Triangles(np.zeros((0, 3), dtype=np.intp), np.zeros((0, 3), dtype=bool),
-                         np.zeros(0, dtype=bool))
+                         np.zeros(0, dtype=bool), empty)
     corners = np.concatenate(rows).astype(np.intp)
     starts = np.zeros(len(corners), dtype=bool)
     starts[:: per_polygon or len(corners)] = True
-    return Triangles(corners, np.concatenate(edges).astype(bool), starts)
+    provoking = corners[:, 2] if provoking is None else provoking.astype(np.intp)
+    return Triangles(corners, np.concatenate(edges).astype(bool), starts, provoking)
 
 
-def triangles(mode: int, count: int) -> Triangles:
-    """The triangles of a polygon-mode batch of ``count`` vertices (incomplete ones dropped)."""
+def triangles(mode: int, count: int, raster_order: bool = False) -> Triangles:
+    """The triangles of a polygon-mode batch of ``count`` vertices (incomplete ones dropped).
+
+    ``raster_order``: split quads along v0-v2, (v0, v1, v2), (v0, v2, v3), as Mesa's rasterizer
+    does for draws that need no clipping (colors are not planar over a quad, so the split shows);
+    otherwise along v1-v3, the order Mesa's feedback shows.
+    """
     if mode == gl.GL_TRIANGLES:
         base = np.arange(count // 3) * 3
         corners = base[:, None] + [0, 1, 2]
@@ -82,11 +92,14 @@ def triangles(mode: int, count: int) -> Triangles:
         return _triangles([corners], [np.ones_like(corners, dtype=bool)])
     if mode == gl.GL_QUADS:
         q = np.arange(count // 4) * 4
-        first = np.stack([q, q + 1, q + 3], 1)
-        second = np.stack([q + 1, q + 2, q + 3], 1)
+        if raster_order:
+            first, second = np.stack([q, q + 1, q + 2], 1), np.stack([q, q + 2, q + 3], 1)
+            edges = np.tile([[True, True, False], [False, True, True]], (len(q), 1))
+        else:
+            first, second = np.stack([q, q + 1, q + 3], 1), np.stack([q + 1, q + 2, q + 3], 1)
+            edges = np.tile([[True, False, True], [True, True, False]], (len(q), 1))
         corners = np.stack([first, second], 1).reshape(-1, 3)
-        edges = np.tile([[True, False, True], [True, True, False]], (len(q), 1))
-        return _triangles([corners], [edges], per_polygon=2)
+        return _triangles([corners], [edges], per_polygon=2, provoking=np.repeat(q + 3, 2))
     if mode == gl.GL_QUAD_STRIP:
         q = np.arange(max((count - 2) // 2, 0)) * 2
         first = np.stack([q + 2, q, q + 3], 1)
@@ -96,7 +109,7 @@ def triangles(mode: int, count: int) -> Triangles:
         return _triangles([corners], [edges], per_polygon=2)
     if mode == gl.GL_POLYGON:
         i = np.arange(max(count - 2, 0))
-        corners = np.stack([i + 1, i + 2, np.zeros_like(i)], 1)
+        corners = np.stack([i + 1, i + 2, np.zeros_like(i)], 1)  # vertex 0, the provoking one, last
         edges = np.zeros((len(i), 3), dtype=bool)
         edges[:, 0] = True
         if len(i):

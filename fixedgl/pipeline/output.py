@@ -80,7 +80,13 @@ def draw_batch(ctx: Context, batch: VertexBatch) -> None:
     elif mode in assembly.LINE_MODES:
         _lines(ctx, verts, assembly.lines(mode, count).segments, planes)
     else:
-        _triangles(ctx, verts, assembly.triangles(mode, count), batch.edge_flags, planes)
+        # Mesa (llvmpipe) splits quads along v1-v3 when a draw goes through its draw pipeline
+        # (feedback, unfilled polygons, or any vertex outside the view volume) and along v0-v2
+        # when it rasterizes a draw directly; colors are not planar over a quad, so it shows.
+        filled = ctx.polygon.front_mode == gl.GL_FILL and ctx.polygon.back_mode == gl.GL_FILL
+        raster_order = ctx.render_mode == gl.GL_RENDER and filled and not verts.outcodes.any()
+        found = assembly.triangles(mode, count, raster_order=raster_order)
+        _triangles(ctx, verts, found, batch.edge_flags, planes)
 
 
 def _flat(ctx: Context) -> bool:
@@ -109,9 +115,15 @@ def _gather(values: np.ndarray, index: np.ndarray) -> np.ndarray:
 
 
 def _from_vertices(ctx: Context, verts: Vertices, corners: np.ndarray, source: np.ndarray,
-                   both_faces: bool = False, window: np.ndarray | None = None) -> Emitted:
-    """Unclipped primitives, gathered from the vertex arrays (``window``: already gathered)."""
-    colored = np.repeat(corners[:, -1:], corners.shape[1], axis=1) if _flat(ctx) else corners
+                   both_faces: bool = False, window: np.ndarray | None = None,
+                   provoking: np.ndarray | None = None) -> Emitted:
+    """Unclipped primitives, gathered from the vertex arrays (``window``: already gathered).
+    ``provoking``: each primitive's provoking vertex, by default its last corner."""
+    if _flat(ctx):
+        provoking = corners[:, -1] if provoking is None else provoking
+        colored = np.repeat(provoking[:, None], corners.shape[1], axis=1)
+    else:
+        colored = corners
     separate = ctx.enabled[gl.GL_LIGHTING] and ctx.lighting.model.separate_specular
 
     def face(primary_column: int) -> tuple[np.ndarray, np.ndarray]:
@@ -139,11 +151,13 @@ def _from_rows(ctx: Context, pieces: list[np.ndarray], source: list[int],
                    rows[:, :, FRONT_SECONDARY], rows[:, :, TEXCOORD], *back)
 
 
-def _clip_rows(ctx: Context, verts: Vertices, corners: np.ndarray) -> np.ndarray:
-    """Attribute rows of one primitive; flat shading first spreads the provoking colors."""
+def _clip_rows(ctx: Context, verts: Vertices, corners: np.ndarray,
+               provoking: int | None = None) -> np.ndarray:
+    """Attribute rows of one primitive; flat shading first spreads the provoking vertex's colors
+    (by default the last corner)."""
     rows = verts.rows(corners)
     if _flat(ctx):
-        rows[:, COLORS] = rows[-1, COLORS]
+        rows[:, COLORS] = rows[-1, COLORS] if provoking is None else verts.rows(provoking)[COLORS]
     return rows
 
 
@@ -188,7 +202,8 @@ def _triangles(ctx: Context, verts: Vertices, found: assembly.Triangles, edge_fl
     boundary = found.edges & edge_flags[corners]
     pieces, source, piece_edges, piece_starts = [], [], [], []
     for i in crossing:
-        polygon, edges = clipping.clip_polygon(_clip_rows(ctx, verts, corners[i]), planes, boundary[i])
+        rows = _clip_rows(ctx, verts, corners[i], int(found.provoking[i]))
+        polygon, edges = clipping.clip_polygon(rows, planes, boundary[i])
         last = len(polygon) - 1
         for k, piece in enumerate(_fan(polygon)):
             pieces.append(piece)
@@ -196,7 +211,8 @@ def _triangles(ctx: Context, verts: Vertices, found: assembly.Triangles, edge_fl
             # piece k is (p[k+1], p[k+2], p[0]); its last two edges are boundary only at the ends
             piece_edges.append([edges[k + 1], k + 2 == last and edges[last], k == 0 and edges[0]])
             piece_starts.append(k == 0)
-    unclipped = _from_vertices(ctx, verts, corners[inside], inside, two_sided)
+    unclipped = _from_vertices(ctx, verts, corners[inside], inside, two_sided,
+                               provoking=found.provoking[inside])
     clipped = _from_rows(ctx, pieces, source, two_sided)
     # A triangle whose vertices all have the edge flag off is dropped before the unfilled
     # stage in Mesa, so it restarts no line stipple; one whose edges were all clipped away does.
