@@ -16,9 +16,10 @@ from pathlib import Path
 
 from fixedgl import frames, pyopengl_hook
 from fixedgl.context import Context
+from fixedgl.glut.window import finishes_frame
 
 
-class FrameBudgetReached(BaseException):
+class StopProgram(BaseException):  # noqa: N818 - a stop signal, like SystemExit
     """Raised from the frame hook to stop the program once its frames are captured.
 
     A BaseException, so a program's own ``except Exception`` does not swallow it.
@@ -60,12 +61,14 @@ def run_program(program: str, args: list[str], out: str | None = None, frame_cou
     result = RunResult(0, 0)
 
     def on_frame(ctx: Context, how: str) -> None:
+        if not finishes_frame(ctx, how):  # glFlush before glutSwapBuffers is not a frame
+            return
         captured.append(1)
         if len(captured) >= frame_count and not window:
             if out:
                 _image(ctx).save(out)
                 result.written.append(Path(out))
-            raise FrameBudgetReached
+            raise StopProgram
 
     if window:
         os.environ["FIXEDGL_GLUT_DRIVER"] = "window"
@@ -76,7 +79,7 @@ def run_program(program: str, args: list[str], out: str | None = None, frame_cou
     frames.add_listener(on_frame)
     try:
         runpy.run_path(str(path), run_name="__main__")
-    except FrameBudgetReached:
+    except StopProgram:
         pass
     except SystemExit as exit_request:
         code = exit_request.code

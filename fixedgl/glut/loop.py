@@ -155,10 +155,7 @@ class Driver:
 
     # --- frames --------------------------------------------------------------------------------------
     def counts(self, ctx: Context, how: str) -> bool:
-        if how == "glutSwapBuffers":
-            return True
-        window = win.window_of(ctx)
-        return window is None or not window.double_buffered
+        return win.finishes_frame(ctx, how)
 
     def _frame_finished(self, ctx: Context, how: str) -> None:
         if self.finished or not self.counts(ctx, how):

@@ -227,6 +227,15 @@ def window_of(context: Context) -> Window | None:
     return None
 
 
+def finishes_frame(context: Context, how: str) -> bool:
+    """Whether ``how`` (glutSwapBuffers, glFlush, glFinish) finishes a frame of ``context``:
+    swapping always does; flushing only a single-buffered window or a context of no window."""
+    if how == "glutSwapBuffers":
+        return True
+    window = window_of(context)
+    return window is None or not window.double_buffered
+
+
 def invoke(window: Window, name: str, *args: Any) -> bool:
     """freeglut's INVOKE_WCB: make ``window`` current and call its ``name`` callback, if set."""
     function = window.callbacks.get(name)
