@@ -22,30 +22,8 @@ called, so GL's errors and its glBegin/glEnd rules apply and the calls can be re
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from contextlib import contextmanager
-from typing import Any, TypeVar
+from fixedgl.gl_target import GLTarget
 
-T = TypeVar("T")
-
-_override: Any = None
-
-
-def target() -> Any:
-    """The GL module GLU calls into: ``fixedgl.GL``, or the stand-in set by :func:`drawing_to`."""
-    if _override is not None:
-        return _override
-    import fixedgl.GL
-
-    return fixedgl.GL
-
-
-@contextmanager
-def drawing_to(module: T) -> Iterator[T]:
-    """Make GLU call ``module`` (anything with the GL functions GLU uses) inside the block."""
-    global _override
-    previous, _override = _override, module
-    try:
-        yield module
-    finally:
-        _override = previous
+# The GL module GLU calls into: ``target()``; ``drawing_to(module)`` swaps in a stand-in.
+target = GLTarget("GLU")
+drawing_to = target.drawing_to

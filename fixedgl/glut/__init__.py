@@ -26,13 +26,7 @@ can be recorded::
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from contextlib import contextmanager
-from typing import Any, TypeVar
-
-T = TypeVar("T")
-
-_override: Any = None
+from fixedgl.gl_target import GLTarget
 
 
 class GLUTError(RuntimeError):
@@ -41,21 +35,6 @@ class GLUTError(RuntimeError):
     callback. fixedgl raises instead of exiting; the message is freeglut's."""
 
 
-def target() -> Any:
-    """The GL module GLUT calls into: ``fixedgl.GL``, or the stand-in set by :func:`drawing_to`."""
-    if _override is not None:
-        return _override
-    import fixedgl.GL
-
-    return fixedgl.GL
-
-
-@contextmanager
-def drawing_to(module: T) -> Iterator[T]:
-    """Make GLUT call ``module`` (anything with the GL functions GLUT uses) inside the block."""
-    global _override
-    previous, _override = _override, module
-    try:
-        yield module
-    finally:
-        _override = previous
+# The GL module GLUT calls into: ``target()``; ``drawing_to(module)`` swaps in a stand-in.
+target = GLTarget("GLUT")
+drawing_to = target.drawing_to
