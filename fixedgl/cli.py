@@ -54,6 +54,26 @@ def _run(args: argparse.Namespace) -> int:
     return result.status
 
 
+def _stability(args: argparse.Namespace) -> int:
+    from fixedgl.stability.catalogue import CASES
+    from fixedgl.stability.growth import report
+    from fixedgl.stability.measure import light_with_fixedgl
+
+    print("Error of fixedgl's lit colors against the float64 equations (largest RGB difference);")
+    print("benchmarks/error_growth.py adds Mesa 22.3 and writes the plots of docs/stability.md.\n")
+    print(report())
+    failures, vertices = [], 0
+    points = {name: s for name, s in CASES.items() if s.primitive == "points"}
+    for name, s in points.items():
+        for precision, colors in light_with_fixedgl(s).items():
+            vertices += len(colors)
+            if not (np.all(np.isfinite(colors)) and np.all((colors >= 0) & (colors <= 1))):
+                failures.append(f"{name} ({precision})")
+    print(f"Degenerate-case catalogue: {vertices} lit vertices over {len(points)} cases at both precisions: "
+          + ("all finite and in [0, 1]" if not failures else f"outside the contract: {failures}"))
+    return 1 if failures else 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m fixedgl", description=__doc__)
     commands = parser.add_subparsers(dest="command", required=True)
@@ -71,6 +91,10 @@ def main(argv: list[str] | None = None) -> int:
     run.add_argument("program")
     run.add_argument("arguments", nargs=argparse.REMAINDER)
     run.set_defaults(run=_run)
+    stability = commands.add_parser(
+        "stability", help="error growth against world offset, exponent and normal length; the contract "
+                          "over the degenerate-case catalogue")
+    stability.set_defaults(run=_stability)
     args = parser.parse_args(argv)
     return args.run(args)
 

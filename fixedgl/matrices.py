@@ -36,7 +36,10 @@ def rotation(angle_degrees: float, x: float, y: float, z: float) -> np.ndarray |
         return None
     x, y, z = x / length, y / length, z / length
     radians = math.radians(angle_degrees)
-    c, s = math.cos(radians), math.sin(radians)
+    if math.isinf(radians):  # no cosine (Python's math raises); C's cosf gives NaN, so does Mesa
+        c = s = math.nan
+    else:
+        c, s = math.cos(radians), math.sin(radians)
     t = 1.0 - c
     m = np.eye(4)
     m[:3, :3] = (

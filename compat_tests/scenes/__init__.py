@@ -19,7 +19,8 @@ MODULES = (
 
 
 def load_all() -> list[Scene]:
-    """Import every scene module and return all registered scenes, in registration order."""
+    """Import every scene module and return their scenes, in registration order (scenes other
+    modules registered, such as the pixel and stability scenes, have tests of their own)."""
     for module in MODULES:
         importlib.import_module(module)
-    return list(SCENES.values())
+    return [s for s in SCENES.values() if s.module in MODULES]

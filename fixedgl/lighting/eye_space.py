@@ -20,8 +20,9 @@ def safe_normalize(v: np.ndarray) -> np.ndarray:
 
 
 def eye_positions(modelview: np.ndarray, vertices: np.ndarray) -> np.ndarray:
-    """(N, 4) eye-space positions of (N, 4) object-space positions."""
-    return vertices @ modelview.T
+    """(N, 4) eye-space positions of (N, 4) object-space positions (Inf coordinates give NaN)."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        return vertices @ modelview.T
 
 
 def normal_matrix(modelview: np.ndarray) -> np.ndarray:
@@ -46,9 +47,10 @@ def rescale_factor(modelview: np.ndarray) -> float:
 
 def eye_normals(modelview: np.ndarray, normals: np.ndarray, normalize: bool, rescale: bool) -> np.ndarray:
     """(N, 3) eye-space normals. GL_NORMALIZE wins over GL_RESCALE_NORMAL when both are on."""
-    n = normals @ normal_matrix(modelview).T
-    if normalize:
-        return safe_normalize(n)
-    if rescale:
-        return n * rescale_factor(modelview)
-    return n
+    with np.errstate(invalid="ignore", over="ignore"):  # Inf components give NaN (Inf * 0)
+        n = normals @ normal_matrix(modelview).T
+        if normalize:
+            return safe_normalize(n)
+        if rescale:
+            return n * rescale_factor(modelview)
+        return n

@@ -6,10 +6,12 @@ material term multiplies once per vertex:
     c_pri = e_cm + a_cm*(a_cs + sum_i w_i a_cli) + d_cm*sum_i w_i (n . VP_i) d_cli
           + s_cm*sum_i w_i f_i (n . h_i)^s_rm s_cli,        w_i = att_i * spot_i
 
-Geometry (vertex-to-light vectors, distances, half vectors) is formed in float64 from the
-float64 eye-space positions, so no cancellation happens in float32; dot products, powers and
-color products then run in float32. A directional light seen by the infinite viewer has a
-constant half vector, computed once.
+Geometry (vertex-to-light vectors, distances, half vectors, the attenuation and the cone test)
+is formed in float64 from the float64 eye-space positions (:mod:`fixedgl.lighting.geometry`), so
+no cancellation happens in float32; dot products, powers and color products then run in
+float32. A directional light seen by the infinite viewer has a constant half vector, computed
+once. Factors are capped as in the reference (at ``CONTRIBUTION_LIMIT``; an undefined one, NaN,
+is 0) before they multiply, so their products stay finite in float32.
 """
 
 from __future__ import annotations
@@ -19,6 +21,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from fixedgl.lighting.eye_space import safe_normalize
+from fixedgl.lighting.geometry import (
+    EYE_AT_INFINITY,
+    attenuation_factor,
+    cutoff_cosine,
+    eye_vector,
+    light_vector,
+)
 from fixedgl.lighting.key import LightingKey, LightKey
 from fixedgl.lighting.materials import FaceMaterial
 from fixedgl.lighting.result import CONTRIBUTION_LIMIT, Lit, clamp_color
@@ -26,7 +35,8 @@ from fixedgl.state import LightingState, LightState
 
 F32 = np.float32
 LIMIT = F32(CONTRIBUTION_LIMIT)
-EYE_AT_INFINITY = np.array([0.0, 0.0, 1.0])
+# Normals longer than 2^this or shorter than 2^-this are rescaled before the float32 cast.
+NORMAL_LIMIT_EXPONENT = 64
 
 
 @dataclass
@@ -54,6 +64,30 @@ def _rgb(color: tuple[float, ...]) -> np.ndarray:
     return np.asarray(color[:3], dtype=F32)
 
 
+def _float32_normals(normal: np.ndarray) -> np.ndarray:
+    """Eye-space normals as float32. A row longer than 2^64 (beyond float32, say) or shorter than
+    2^-64 (below it) is first scaled by a power of two to about that length: its direction and
+    the signs of its dot products are kept exactly, and its terms still saturate or vanish as
+    they do in float64 (where n . VP is then above ``CONTRIBUTION_LIMIT`` or below 1e-19)."""
+    largest = np.max(np.abs(normal), axis=-1, keepdims=True)
+    big = largest > 2.0**NORMAL_LIMIT_EXPONENT
+    small = (largest < 2.0**-NORMAL_LIMIT_EXPONENT) & (largest > 0)
+    if not (big.any() or small.any()):
+        return normal.astype(F32)
+    big &= np.isfinite(largest)
+    _, exponent = np.frexp(np.where(big | small, largest, 1.0))
+    target = np.where(big, NORMAL_LIMIT_EXPONENT, -NORMAL_LIMIT_EXPONENT)
+    shift = np.where(big | small, target - exponent, 0)
+    return np.ldexp(normal, shift).astype(F32)
+
+
+def _power(base: np.ndarray, exponent: float) -> np.ndarray:
+    """``base ** exponent`` in float32 (0^0 = 1). A NaN exponent (GL accepts one) makes the
+    power undefined: 0, as in the reference, except that 1^NaN = 1."""
+    power = np.power(base, F32(exponent))
+    return np.where(np.isnan(power), F32(0), power) if np.isnan(exponent) else power
+
+
 def _rowdot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise dot product; ``b`` may be one vector for all rows."""
     return a @ b if b.ndim == 1 else np.einsum("ij,ij->i", a, b)
@@ -78,29 +112,22 @@ class LightingPlan:
                  vertex: np.ndarray, normal: np.ndarray) -> Lit:
         key = self.key
         count = len(vertex)
-        n = normal.astype(F32)
-        point = vertex[:, :3] / vertex[:, 3:4] if key.positional or key.local_viewer else None
-        to_eye = safe_normalize(-point) if key.local_viewer else None  # float64
         ambient = np.zeros(3, F32)
         faces = _Faces(count, key.two_side)
         materials = (front, back)
         with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+            n = _float32_normals(normal)
+            to_eye = eye_vector(vertex) if key.local_viewer else None  # float64
             for light_key in key.lights:
                 light = lighting.lights[light_key.index]
-                ambient = self._add_light(light_key, light, n, point, to_eye, ambient, faces, materials)
+                ambient = self._add_light(light_key, light, n, vertex, to_eye, ambient, faces, materials)
             return self._combine(ambient, faces, materials, lighting)
 
-    def _add_light(self, lk: LightKey, light: LightState, n: np.ndarray, point: np.ndarray | None,
+    def _add_light(self, lk: LightKey, light: LightState, n: np.ndarray, vertex: np.ndarray,
                    to_eye: np.ndarray | None, ambient: np.ndarray, faces: _Faces,
                    materials: tuple[FaceMaterial, FaceMaterial]) -> np.ndarray:
-        position = np.asarray(light.position, dtype=np.float64)
-        if lk.directional:
-            vp64 = safe_normalize(position[:3])
-            distance = None
-        else:
-            offset = position[:3] / position[3] - point  # float64: no cancellation
-            distance = np.sqrt(np.einsum("ij,ij->i", offset, offset))
-            vp64 = offset / np.where(distance > 0, distance, 1.0)[:, None]
+        # float64: no cancellation, and w = 0 handled as the spec says
+        vp64, distance = light_vector(np.asarray(light.position, dtype=np.float64), vertex)
         vp = vp64.astype(F32)
         weight = self._weight(lk, light, vp64, distance)
         if lk.ambient:
@@ -111,8 +138,8 @@ class LightingPlan:
         for face, sign in enumerate(faces.signs):
             facing = n_dot_vp * F32(sign)
             if lk.diffuse:
-                w = np.maximum(facing, F32(0))  # > 1 for an unnormalized normal
-                w = np.minimum(w if weight is None else w * weight, LIMIT)
+                w = np.minimum(np.fmax(facing, F32(0)), LIMIT)  # > 1 for an unnormalized normal; NaN -> 0
+                w = w if weight is None else np.minimum(w * weight, LIMIT)
                 faces.diffuse[face] += w[:, None] * _rgb(light.diffuse)
             if lk.specular:
                 s = self._specular_power(facing, n_dot_h * F32(sign), materials[face].shininess,
@@ -127,15 +154,13 @@ class LightingPlan:
         """``att_i * spot_i`` per vertex, or None when it is 1 everywhere."""
         weight = None
         if lk.attenuated:
-            k0, k1, k2 = light.attenuation
-            denominator = (k0 + k1 * distance + k2 * distance * distance).astype(F32)
-            weight = np.minimum(F32(1) / denominator, LIMIT)
+            weight = attenuation_factor(light.attenuation, distance).astype(F32)
         if lk.spot:
             # The cone test is a discontinuity: decide it in float64, as the reference does.
             direction = safe_normalize(np.asarray(light.spot_direction, dtype=np.float64))
             cosine = -_rowdot(np.atleast_2d(vp64), direction)
-            inside = cosine >= np.cos(np.radians(light.spot_cutoff))
-            power = np.power(np.maximum(cosine, 0.0).astype(F32), F32(light.spot_exponent))
+            inside = cosine >= cutoff_cosine(light.spot_cutoff)
+            power = _power(np.maximum(cosine, 0.0).astype(F32), light.spot_exponent)
             spot = np.where(inside, power, F32(0))
             weight = spot if weight is None else weight * spot
         return weight
@@ -153,7 +178,7 @@ class LightingPlan:
         lit = n_dot_vp > 0  # f_i: specular is gated on N.L, not on N.H
         if shininess_zero:  # 0^0 = 1
             return lit.astype(F32)
-        power = np.minimum(np.power(np.maximum(n_dot_h, F32(0)), F32(shininess)), LIMIT)
+        power = np.minimum(_power(np.fmax(n_dot_h, F32(0)), shininess), LIMIT)
         return np.where(lit, power, F32(0))
 
     def _combine(self, ambient: np.ndarray, faces: _Faces, materials: tuple[FaceMaterial, FaceMaterial],

@@ -8,7 +8,10 @@ This is the evaluator the fast one is measured against: clarity over speed.
 
 Where the literal equation overflows (a light on the vertex with no constant attenuation, the
 power of an unnormalized normal) the factor is capped at ``CONTRIBUTION_LIMIT``, so a zero factor
-elsewhere still gives 0; the final clamp maps NaN inputs to 0.
+elsewhere still gives 0; an undefined factor (NaN: a NaN normal or position) is 0, so the terms
+that do not depend on it remain. The geometry (light vectors, distances, the eye vector, the
+cone's cosine) comes from :mod:`fixedgl.lighting.geometry`, which also gives points with w = 0
+the specification's meaning.
 """
 
 from __future__ import annotations
@@ -16,39 +19,38 @@ from __future__ import annotations
 import numpy as np
 
 from fixedgl.lighting.eye_space import safe_normalize
+from fixedgl.lighting.geometry import (
+    EYE_AT_INFINITY,
+    attenuation_factor,
+    capped,
+    cutoff_cosine,
+    eye_vector,
+    light_vector,
+)
 from fixedgl.lighting.materials import FaceMaterial
-from fixedgl.lighting.result import CONTRIBUTION_LIMIT, Lit, clamp_color
+from fixedgl.lighting.result import Lit, clamp_color
 from fixedgl.state import LightModelState, LightState
-
-EYE_AT_INFINITY = np.array([0.0, 0.0, 1.0])  # the infinite viewer's direction, (0, 0, 1)
 
 
 def dot_clamped(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """The spec's ``a (.) b = max(a . b, 0)``."""
-    return np.maximum(np.sum(a * b, axis=-1), 0.0)
+    """The spec's ``a (.) b = max(a . b, 0)``, capped (an unnormalized normal); NaN gives 0."""
+    return capped(np.fmax(np.sum(a * b, axis=-1), 0.0))
 
 
 def vertex_to_light(light: LightState, vertex: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
     """``VP_i`` as a unit vector, and the distance ``d_i`` (None for a directional light).
 
     A directional light's direction is its position; a positional light's position and the
-    vertex are both divided by their w.
+    vertex are both points in homogeneous coordinates.
     """
-    position = np.asarray(light.position, dtype=np.float64)
-    if light.directional:
-        return safe_normalize(position[:3]) * np.ones_like(vertex[:, :3]), None
-    vp = position[:3] / position[3] - vertex[:, :3] / vertex[:, 3:4]
-    return safe_normalize(vp), np.sqrt(np.sum(vp * vp, axis=-1))
+    return light_vector(np.asarray(light.position, dtype=np.float64), vertex)
 
 
 def attenuation(light: LightState, distance: np.ndarray | None) -> np.ndarray | float:
     """``att_i = 1 / (k0 + k1 d + k2 d^2)`` for a positional light, 1 for a directional one."""
     if distance is None:
         return 1.0
-    k0, k1, k2 = light.attenuation
-    denominator = k0 + k1 * distance + k2 * distance * distance
-    with np.errstate(divide="ignore"):
-        return np.minimum(1.0 / denominator, CONTRIBUTION_LIMIT)
+    return attenuation_factor(light.attenuation, distance)
 
 
 def spotlight(light: LightState, vp: np.ndarray) -> np.ndarray | float:
@@ -57,14 +59,14 @@ def spotlight(light: LightState, vp: np.ndarray) -> np.ndarray | float:
         return 1.0
     s = safe_normalize(np.asarray(light.spot_direction, dtype=np.float64))
     cosine = np.sum(-vp * s, axis=-1)
-    inside = cosine >= np.cos(np.radians(light.spot_cutoff))
-    return np.where(inside, np.power(np.maximum(cosine, 0.0), light.spot_exponent), 0.0)
+    inside = cosine >= cutoff_cosine(light.spot_cutoff)
+    return capped(np.where(inside, np.power(np.maximum(cosine, 0.0), light.spot_exponent), 0.0))
 
 
 def half_vector(vp: np.ndarray, vertex: np.ndarray, local_viewer: bool) -> np.ndarray:
     """``h_i = VP_i + VP_e``, normalized; ``VP_e`` is (0, 0, 1) for the infinite viewer, else the
     unit vector from the vertex to the eye at the origin."""
-    to_eye = safe_normalize(-vertex[:, :3] / vertex[:, 3:4]) if local_viewer else EYE_AT_INFINITY
+    to_eye = eye_vector(vertex) if local_viewer else EYE_AT_INFINITY
     return safe_normalize(vp + to_eye)
 
 
@@ -85,8 +87,7 @@ def specular_term(light: LightState, m: FaceMaterial, n: np.ndarray, vp: np.ndar
     ``0^0 = 1``: with shininess 0 the specular term is ``f_i s_cm * s_cli``.
     """
     f = np.sum(n * vp, axis=-1) > 0
-    with np.errstate(over="ignore"):  # an unnormalized normal can make n . h > 1
-        power = np.minimum(np.power(dot_clamped(n, h), m.shininess), CONTRIBUTION_LIMIT)
+    power = capped(np.power(dot_clamped(n, h), m.shininess))  # n . h > 1 for an unnormalized normal
     return np.where(f, power, 0.0)[:, None] * m.specular[..., :3] * np.asarray(light.specular[:3])
 
 
@@ -99,11 +100,11 @@ def lit_face(lights: list[LightState], model: LightModelState, m: FaceMaterial,
     primary[:, :3] = m.emission[..., :3] + m.ambient[..., :3] * np.asarray(model.ambient[:3])
     for light in lights:
         vp, distance = vertex_to_light(light, vertex)
-        scale = np.broadcast_to(attenuation(light, distance) * spotlight(light, vp), (count,))[:, None]
+        weight = capped(attenuation(light, distance) * spotlight(light, vp))
+        scale = np.broadcast_to(weight, (count,))[:, None]
         specular = specular_term(light, m, n, vp, half_vector(vp, vertex, model.local_viewer))
-        with np.errstate(invalid="ignore", over="ignore"):  # inf * 0 -> NaN -> clamped to 0
-            primary[:, :3] += scale * (ambient_term(light, m) + diffuse_term(light, m, n, vp))
-            (secondary if model.separate_specular else primary)[:, :3] += scale * specular
+        primary[:, :3] += scale * (ambient_term(light, m) + diffuse_term(light, m, n, vp))
+        (secondary if model.separate_specular else primary)[:, :3] += scale * specular
     primary[:, 3] = m.diffuse[..., 3]  # alpha is the material's diffuse alpha
     secondary[:, 3] = 1.0
     return primary, secondary
@@ -111,10 +112,15 @@ def lit_face(lights: list[LightState], model: LightModelState, m: FaceMaterial,
 
 def light_reference(lights: list[LightState], model: LightModelState, front: FaceMaterial,
                     back: FaceMaterial, vertex: np.ndarray, normal: np.ndarray) -> Lit:
-    """Light eye-space vertices (N, 4) with eye-space normals (N, 3) by the enabled ``lights``."""
-    primary, secondary = lit_face(lights, model, front, vertex, normal)
-    lit = Lit(clamp_color(primary), clamp_color(secondary))
-    if model.two_side:
-        back_primary, back_secondary = lit_face(lights, model, back, vertex, -normal)
-        lit.back_primary, lit.back_secondary = clamp_color(back_primary), clamp_color(back_secondary)
+    """Light eye-space vertices (N, 4) with eye-space normals (N, 3) by the enabled ``lights``.
+
+    IEEE specials are expected on degenerate inputs (an Inf color times a zero factor is NaN);
+    the final clamp maps NaN to 0 and the result is always finite.
+    """
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        primary, secondary = lit_face(lights, model, front, vertex, normal)
+        lit = Lit(clamp_color(primary), clamp_color(secondary))
+        if model.two_side:
+            back_primary, back_secondary = lit_face(lights, model, back, vertex, -normal)
+            lit.back_primary, lit.back_secondary = clamp_color(back_primary), clamp_color(back_secondary)
     return lit
