@@ -450,11 +450,10 @@ def test_any_modelview_and_vertex(ctx: Any, matrix: list, rotation: tuple, trans
 
 @st.composite
 def pipeline_vertex(draw: Any) -> tuple[float, float, float, float]:
-    """Finite coordinates up to 1e7 and w in [1e-3, 1e3]. Not w <= 0: an edge from w > 0 to w < 0
-    can be clipped to clip coordinates (0, 0, 0, 0), whose window coordinates are NaN, in the
-    pipeline as in Mesa's; nor w below 1e-3 of the other vertices' w: clipping such an edge can
-    cancel the new vertex's w to 0 (docs/stability.md, "Pipeline")."""
-    w = draw(st.one_of(st.sampled_from([1.0, 2.0, 1e-3, 1e3]), st.floats(1e-3, 1e3)))
+    """Finite coordinates up to 1e7 and any w, including 0, tiny, negative and huge: clipping
+    through the eye, (0, 0, 0, 0) vertices and w cancelling to 0 must never reach the output."""
+    w = draw(st.one_of(st.sampled_from([1.0, 2.0, 1e-3, 1e3, 0.0, -1.0, 1e-30, -1e-30, 1e30]),
+                       st.floats(-1e3, 1e3)))
     return (draw(finite), draw(finite), draw(finite), w)
 
 

@@ -25,6 +25,7 @@ from fixedgl.pipeline.vertices import (
     FRONT,
     FRONT_SECONDARY,
     TEXCOORD,
+    UNUSABLE,
     Vertices,
     process_vertices,
     window_coordinates,
@@ -104,7 +105,8 @@ def _split(verts: Vertices, corners: np.ndarray) -> tuple[np.ndarray, np.ndarray
     for k in range(1, corners.shape[1]):
         any_out |= codes[:, k]
         all_out &= codes[:, k]
-    return np.flatnonzero(any_out == 0), np.flatnonzero((any_out != 0) & (all_out == 0))
+    crossing = (any_out != 0) & (all_out == 0) & (any_out & UNUSABLE == 0)
+    return np.flatnonzero(any_out == 0), np.flatnonzero(crossing)
 
 
 def _gather(values: np.ndarray, index: np.ndarray) -> np.ndarray:
@@ -274,6 +276,11 @@ TOKENS = {"points": gl.GL_POINT_TOKEN, "lines": gl.GL_LINE_TOKEN, "triangles": g
 def _emit(ctx: Context, kind: str, out: Emitted | None) -> None:
     if out is None or len(out.source) == 0:
         return
+    finite = np.all(np.isfinite(out.window), axis=(1, 2))
+    if not finite.all():  # a clipped vertex whose w cancelled to 0: nothing to draw there
+        out = out.select(finite)
+        if len(out.source) == 0:
+            return
     if ctx.render_mode == gl.GL_FEEDBACK:
         count, per_vertex = out.window.shape[:2]
         data = feedback_vertices(ctx, out.window.reshape(-1, 4), out.primary.reshape(-1, 4),

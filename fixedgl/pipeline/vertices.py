@@ -23,6 +23,7 @@ BACK_SECONDARY = slice(20, 24)
 COLORS = slice(8, 24)
 TEXCOORD = slice(24, 28)
 ROW_WIDTH = 28
+UNUSABLE = 1 << 30  # outcode bit of a vertex no primitive can use
 
 # Each view-volume plane as coefficients of clip (x, y, z, w), inside where the dot is >= 0,
 # in Mesa's clipping order: right, left, top, bottom, near, far; user planes follow.
@@ -64,12 +65,12 @@ def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
     """Window x, y, z (glViewport, glDepthRange) and the clip w, of (..., 4) clip coordinates."""
     v = ctx.viewport
     w = clip[..., 3]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inverse_w = 1.0 / w
     window = np.empty(clip.shape)
-    window[..., 0] = (clip[..., 0] * inverse_w + 1.0) * (v.width / 2.0) + v.x
-    window[..., 1] = (clip[..., 1] * inverse_w + 1.0) * (v.height / 2.0) + v.y
-    window[..., 2] = clip[..., 2] * inverse_w * ((v.far - v.near) / 2.0) + (v.far + v.near) / 2.0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # unusable vertices
+        inverse_w = 1.0 / w
+        window[..., 0] = (clip[..., 0] * inverse_w + 1.0) * (v.width / 2.0) + v.x
+        window[..., 1] = (clip[..., 1] * inverse_w + 1.0) * (v.height / 2.0) + v.y
+        window[..., 2] = clip[..., 2] * inverse_w * ((v.far - v.near) / 2.0) + (v.far + v.near) / 2.0
     window[..., 3] = w
     return window
 
@@ -78,7 +79,8 @@ def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndar
                      precision: str = "float32") -> Vertices:
     count = len(batch)
     eye = eye_positions(ctx.modelview, batch.positions)
-    clip = eye @ ctx.projection.T
+    with np.errstate(invalid="ignore", over="ignore"):  # NaN / Inf vertices become unusable below
+        clip = eye @ ctx.projection.T
     texture_matrix = ctx.stacks[gl.GL_TEXTURE].top
     texcoords = batch.texcoords if np.array_equal(texture_matrix, np.eye(4)) else \
         batch.texcoords @ texture_matrix.T
@@ -93,8 +95,13 @@ def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndar
         colors[part, 0], colors[part, 1] = lit.primary, lit.secondary
         colors[part, 2] = lit.primary if lit.back_primary is None else lit.back_primary
         colors[part, 3] = lit.secondary if lit.back_secondary is None else lit.back_secondary
-    outside = plane_distances(clip, eye, user_planes) < 0
+    with np.errstate(invalid="ignore"):
+        outside = plane_distances(clip, eye, user_planes) < 0
     outcodes = np.zeros(count, dtype=np.int32)
     for plane in range(outside.shape[1]):
         outcodes |= outside[:, plane].astype(np.int32) << plane
+    # A vertex with a NaN or infinite coordinate, or at clip (0, 0, 0, 0), has no window position:
+    # every primitive using it is dropped (as Mesa drops NaN vertices).
+    unusable = ~np.all(np.isfinite(clip), axis=1) | ((outcodes == 0) & (clip[:, 3] == 0))
+    outcodes[unusable] = UNUSABLE
     return Vertices(clip, eye, window_coordinates(ctx, clip), colors, texcoords, outcodes)
