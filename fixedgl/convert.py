@@ -109,12 +109,14 @@ def _to_int32(values: np.ndarray) -> np.ndarray:
 
 def _as_gl_float(values: Any) -> np.ndarray:
     """The value GL holds: Mesa stores this state as float32, and converts from that."""
-    return np.asarray(values, dtype=np.float64).astype(np.float32).astype(np.float64)
+    with np.errstate(over="ignore"):  # beyond float32's range GL holds infinity
+        return np.asarray(values, dtype=np.float64).astype(np.float32).astype(np.float64)
 
 
 def as_gl_float(value: float) -> float:
     """One parameter as GL receives it (float32): range checks are made on this value."""
-    return float(np.float32(value))
+    with np.errstate(over="ignore"):
+        return float(np.float32(value))
 
 
 def float_to_int_mapped(values: Any) -> np.ndarray:

@@ -132,10 +132,11 @@ def _set_light(ctx: Context, call: str, light: int, pname: int, params: Any, int
     if param.count == 1 and pname != gl.GL_SPOT_EXPONENT and pname != gl.GL_SPOT_CUTOFF and v < 0:
         raise invalid_value(f"attenuation factor {v} is negative")
     modelview = ctx.modelview
-    if pname == gl.GL_POSITION:
-        values = tuple(float(c) for c in modelview @ np.array(values))
-    elif pname == gl.GL_SPOT_DIRECTION:
-        values = tuple(float(c) for c in modelview[:3, :3] @ np.array(values))
+    with np.errstate(invalid="ignore", over="ignore"):  # NaN / Inf values are stored as given
+        if pname == gl.GL_POSITION:
+            values = tuple(float(c) for c in modelview @ np.array(values))
+        elif pname == gl.GL_SPOT_DIRECTION:
+            values = tuple(float(c) for c in modelview[:3, :3] @ np.array(values))
     ctx.lighting.replace_light(index, **{param.field: values if param.count > 1 else _as_stored(pname, v)})
     ctx.touch()
 

@@ -17,7 +17,8 @@ MATRIX_MODES = (gl.GL_MODELVIEW, gl.GL_PROJECTION, gl.GL_TEXTURE)
 
 def _multiply(ctx: Context, matrix: np.ndarray) -> None:
     stack = ctx.current_stack
-    stack.top = stack.top @ matrix
+    with np.errstate(invalid="ignore", over="ignore"):  # GL takes NaN / Inf matrices as they are
+        stack.top = stack.top @ matrix
     ctx.touch()
 
 

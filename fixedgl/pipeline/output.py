@@ -183,7 +183,8 @@ def _lines(ctx: Context, verts: Vertices, segments: np.ndarray, planes: list[np.
 def _determinant(window: np.ndarray) -> np.ndarray:
     """Twice the signed window-space area of each triangle (> 0: counter-clockwise)."""
     x, y = window[..., 0], window[..., 1]
-    return (x[:, 0] - x[:, 2]) * (y[:, 1] - y[:, 2]) - (y[:, 0] - y[:, 2]) * (x[:, 1] - x[:, 2])
+    with np.errstate(invalid="ignore", over="ignore"):  # unusable vertices, dropped later
+        return (x[:, 0] - x[:, 2]) * (y[:, 1] - y[:, 2]) - (y[:, 0] - y[:, 2]) * (x[:, 1] - x[:, 2])
 
 
 def _fan(polygon: np.ndarray) -> list[np.ndarray]:
