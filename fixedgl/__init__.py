@@ -1,8 +1,10 @@
-"""fixedgl: the OpenGL 1.x fixed-function lighting pipeline, in software.
+"""fixedgl: the OpenGL 1.x fixed-function pipeline, in software.
 
-``import fixedgl.GL as gl`` (or ``from fixedgl.GL import *``) in place of ``OpenGL.GL``; a
-default context is current from import on. ``fixedgl.light`` evaluates the lighting equation
-for arrays of vertices with the current state.
+``import fixedgl.GL as gl`` (or ``from fixedgl.GL import *``; likewise ``fixedgl.GLU`` and
+``fixedgl.GLUT``) in place of ``OpenGL.GL``; a default context is current from import on.
+``fixedgl.light`` evaluates the lighting equation for arrays of vertices with the current state;
+``fixedgl.image`` / ``fixedgl.save_png`` give the software framebuffer's frame;
+``python -m fixedgl run program.py`` runs an unmodified legacy program.
 """
 
 from __future__ import annotations

@@ -34,13 +34,12 @@ class RunResult:
     written: list[Path] = field(default_factory=list)
 
 
-def _image(ctx: Context):  # -> PIL.Image.Image
+def _save(ctx: Context, out: str) -> None:
     from PIL import Image
 
-    raster = ctx.raster
-    if raster is None or not hasattr(raster, "image"):
-        raise RuntimeError("this fixedgl context has no framebuffer to save")
-    return Image.fromarray(raster.image())
+    import fixedgl
+
+    Image.fromarray(fixedgl.image(ctx)).save(out)
 
 
 def _missing_name(error: BaseException) -> str | None:
@@ -66,7 +65,7 @@ def run_program(program: str, args: list[str], out: str | None = None, frame_cou
         captured.append(1)
         if len(captured) >= frame_count and not window:
             if out:
-                _image(ctx).save(out)
+                _save(ctx, out)
                 result.written.append(Path(out))
             raise StopProgram
 
@@ -104,7 +103,7 @@ def run_program(program: str, args: list[str], out: str | None = None, frame_cou
     if out and not result.written:
         from fixedgl.context import current_context
 
-        _image(current_context()).save(out)
+        _save(current_context(), out)
         result.written.append(Path(out))
     return result
 
