@@ -75,6 +75,11 @@ def _stability(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["conformance"]:  # its own options: fixedgl.conformance.cli
+        from fixedgl.conformance.cli import main as conformance
+
+        return conformance(argv[1:])
     parser = argparse.ArgumentParser(prog="python -m fixedgl", description=__doc__)
     commands = parser.add_subparsers(dest="command", required=True)
     lecture = commands.add_parser("lecture", help="light the lecture's example scene and show it")
@@ -95,6 +100,8 @@ def main(argv: list[str] | None = None) -> int:
         "stability", help="error growth against world offset, exponent and normal length; the contract "
                           "over the degenerate-case catalogue")
     stability.set_defaults(run=_stability)
+    commands.add_parser("conformance", help="random lighting states through real Mesa and fixedgl: "
+                                            "a table per feature (--states N --jobs J --markdown FILE)")
     args = parser.parse_args(argv)
     return args.run(args)
 

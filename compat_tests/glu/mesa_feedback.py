@@ -12,7 +12,7 @@ Output ``{"info": {...}, "cases": [{"A": stream, "B": stream} | {"error": text}]
 "calibrations": [stream]}``, each stream the raw feedback values (parsed by
 :func:`compat_tests.glu.cases.parse_feedback`).
 
-Pitfalls handled as in ``compat_tests/lighting/mesa_worker.py``: the raw glFeedbackBuffer and
+Pitfalls handled as in ``fixedgl/conformance/worker.py``: the raw glFeedbackBuffer and
 glRenderMode entry points are used (PyOpenGL's glRenderMode wrapper fails leaving feedback mode
 on Python 3.11); the OSMesa context is always destroyed, or llvmpipe can spin instead of exiting.
 """

@@ -1,6 +1,7 @@
-"""Differential tests of per-vertex lit colors: Mesa 22.3 (OSMesa, GL feedback) vs fixedgl.
+"""Differential tests of per-vertex lit colors: Mesa 22.3 (GL feedback) vs fixedgl.
 
-``lit_states`` describes a lighting state as plain data and applies it to either GL module;
-``mesa_worker`` is the script that lights the states with real Mesa in a subprocess;
-``mesa_runner`` starts it; ``test_lit_colors`` compares.
+The harness is the installable package :mod:`fixedgl.conformance` (random states, the Mesa worker
+and its runner, the comparison); ``test_lit_colors`` compares the seeded random states and shows
+the known Mesa divergences, ``test_mesa_routes`` checks that the OSMesa and EGL routes agree, and
+``test_conformance_report`` runs ``python -m fixedgl conformance`` on a few states.
 """

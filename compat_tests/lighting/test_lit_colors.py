@@ -1,7 +1,9 @@
-"""Per-vertex lit colors, real Mesa 22.3 (OSMesa feedback) against fixedgl, for random states.
+"""Per-vertex lit colors, real Mesa 22.3 (GL feedback) against fixedgl, for random states.
 
-Mesa lights the states in a subprocess (``mesa_worker``); fixedgl lights the same states, applied
-by the same function (``lit_states.apply_state``), with ``fixedgl.light`` at both precisions.
+The harness is :mod:`fixedgl.conformance`: Mesa lights the states in subprocesses
+(``fixedgl.conformance.mesa.run_mesa``); fixedgl lights the same states, applied by the same
+function (``fixedgl.conformance.states.apply_state``), with ``fixedgl.light`` at both precisions;
+``fixedgl.conformance.compare`` lines them up:
 
 - Colors are compared per vertex as the largest RGBA difference, tolerance 2e-5 (Mesa's float32
   pow errs by up to ~1.6e-5 at large exponents).
@@ -13,7 +15,7 @@ by the same function (``lit_states.apply_state``), with ``fixedgl.light`` at bot
   and ``test_mesa_bug_a`` shows Mesa's value departs from the specification while fixedgl's does not.
 
 Run with ``-s`` to see the figures. ``FIXEDGL_COMPAT_LIGHTING_STATES`` changes the number of states
-(default 300, 16 vertices each).
+(default 500, 16 vertices each); ``FIXEDGL_MESA_ROUTE`` the route to Mesa (osmesa, egl, auto).
 """
 
 from __future__ import annotations
@@ -21,20 +23,23 @@ from __future__ import annotations
 import json
 import os
 from collections import Counter
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 import pytest
 
-import fixedgl
-import fixedgl.GL as fgl
-
-from .lit_states import (
-    COLOR_MATERIAL_MODES,
+from fixedgl.conformance.compare import (
+    MARGIN,
+    PRECISIONS,
+    TOLERANCE,
+    Comparison,
+    compare,
+    feature_rows,
+    light_with_fixedgl,
+)
+from fixedgl.conformance.mesa import MesaUnavailable, run_mesa
+from fixedgl.conformance.states import (
     ORTHO_EXTENT,
-    apply_state,
-    discontinuity_margins,
     eye_space,
     f32,
     mesa_bug_a_applies,
@@ -42,86 +47,28 @@ from .lit_states import (
     tracked_front_terms,
     vertex_to_light,
 )
-from .mesa_runner import MesaUnavailable, run_mesa
+from fixedgl.conformance.worker import SIZE as VIEWPORT
 
 SEED = 2236
-N_STATES = int(os.environ.get("FIXEDGL_COMPAT_LIGHTING_STATES", "300"))
+N_STATES = int(os.environ.get("FIXEDGL_COMPAT_LIGHTING_STATES", "500"))
 N_VERTICES = 16
-TOLERANCE = 2e-5
-MARGIN = 1e-4
 HARD_LIMIT = 1e-3
 REQUIRED_SHARE = 0.999
-PRECISIONS = ("float32", "float64")
-VIEWPORT = 4  # the worker's OSMesa buffer and viewport are 4x4
 
 
-def light_with_fixedgl(state: dict[str, Any]) -> dict[str, np.ndarray]:
-    """The (N, 4) primary colors fixedgl gives ``state``, per precision, in a fresh context."""
-    previous = fixedgl.current_context()
-    fixedgl.make_current(fixedgl.Context())
+def mesa_results(states: list[dict[str, Any]], route: str | None = None) -> dict[str, Any]:
+    """Mesa's output; without a working route to Mesa this fails (CI installs it: compat tests
+    never skip)."""
     try:
-        apply_state(fgl, state)
-        return {p: np.asarray(fixedgl.light(state["vertices"], state["normals"], state["colors"],
-                                            precision=p).primary, dtype=np.float64)
-                for p in PRECISIONS}
-    finally:
-        fixedgl.make_current(None if previous is fixedgl.default_context() else previous)
-
-
-def mesa_results(states: list[dict[str, Any]]) -> dict[str, Any]:
-    """Mesa's output; without a working OSMesa this fails (CI installs it: compat tests never skip)."""
-    try:
-        return run_mesa(states)
+        return run_mesa(states, route=route)
     except MesaUnavailable as exc:
-        pytest.fail(f"OSMesa is not usable here (apt-get install -y libosmesa6): {exc}")
-
-
-@dataclass
-class Comparison:
-    """Everything the tests look at, one row per vertex of every state."""
-
-    states: list[dict[str, Any]]
-    mesa_output: dict[str, Any]
-    mesa: np.ndarray  # (S, N, 4)
-    fixed: dict[str, np.ndarray]  # precision -> (S, N, 4)
-    excluded: np.ndarray  # (S, N) bool: near a discontinuity
-    bug_a: np.ndarray  # (S,) bool: the state is under known Mesa bug A
-    exclusion_kinds: Counter = field(default_factory=Counter)  # which discontinuity excluded them
-
-    def error(self, precision: str, against: str = "mesa") -> np.ndarray:
-        """(S, N) largest RGBA difference of fixedgl ``precision`` from Mesa or fixedgl float64."""
-        reference = self.mesa if against == "mesa" else self.fixed["float64"]
-        return np.max(np.abs(self.fixed[precision] - reference), axis=-1)
-
-    @property
-    def versus_mesa(self) -> np.ndarray:
-        """(S, N) bool: compared with Mesa (not excluded, not in a known-divergence-A state)."""
-        return ~self.excluded & ~self.bug_a[:, None]
-
-    @property
-    def versus_float64(self) -> np.ndarray:
-        """(S, N) bool: known divergence A vertices, compared with fixedgl float64 instead."""
-        return ~self.excluded & self.bug_a[:, None]
+        pytest.fail(f"Mesa is not usable here (apt-get install -y libosmesa6, or Mesa's EGL): {exc}")
 
 
 @pytest.fixture(scope="module")
 def comparison() -> Comparison:
     states = random_states(SEED, N_STATES, N_VERTICES)
-    output = mesa_results(states)
-    errors = [(i, r["error"]) for i, r in enumerate(output["results"]) if r["error"]]
-    assert not errors, f"Mesa failed on {len(errors)} states, first: {errors[0]}"
-    mesa = np.array([r["primary"] for r in output["results"]], dtype=np.float64)
-    lit = [light_with_fixedgl(s) for s in states]
-    fixed = {p: np.array([x[p] for x in lit]) for p in PRECISIONS}
-    kinds: Counter = Counter()
-    excluded = np.zeros(mesa.shape[:2], dtype=bool)
-    for i, state in enumerate(states):
-        for kind, margin in discontinuity_margins(state).items():
-            near = margin < MARGIN
-            kinds[kind] += int(np.count_nonzero(near & ~excluded[i]))  # first kind that excludes
-            excluded[i] |= near
-    bug_a = np.array([mesa_bug_a_applies(s) for s in states])
-    return Comparison(states, output, mesa, fixed, excluded, bug_a, kinds)
+    return compare(states, mesa_results(states))
 
 
 def _worst(comparison: Comparison, precision: str, mask: np.ndarray, against: str = "mesa") -> str:
@@ -151,11 +98,6 @@ def test_feedback_returns_every_point_in_order(comparison: Comparison) -> None:
         np.testing.assert_allclose(np.array(result["window"]), expected, atol=1e-4)
 
 
-def _is_rigid(column_major: list[float]) -> bool:
-    m = np.asarray(column_major).reshape(4, 4).T[:3, :3]
-    return bool(np.allclose(m @ m.T, np.eye(3), atol=1e-5))
-
-
 def _inside_spot_cones(state: dict[str, Any]) -> tuple[int, int]:
     """(vertex-light pairs inside a spot light's cone, vertex-light pairs of spot lights)."""
     eye = eye_space(state)
@@ -169,42 +111,30 @@ def _inside_spot_cones(state: dict[str, Any]) -> tuple[int, int]:
     return inside, pairs
 
 
+# Rows of the conformance table the random states do not generate (yet): named, not hidden.
+NOT_GENERATED = {"two-sided", "normalize off", "non-uniform scale"}
+
+
 def test_random_states_cover_the_features(comparison: Comparison) -> None:
-    """The seeded states exercise every feature the comparison claims to cover."""
+    """The seeded states exercise every feature the comparison claims to cover: every row of the
+    conformance table but the ones named in NOT_GENERATED, each light count, color material on
+    with the front face untracked, and spot cones that cover a fair share of the vertices."""
     states = comparison.states
-    lights = [light for s in states for light in s["lights"]]
-    features = Counter()
-    for light in lights:
-        positional = light["position"][3] != 0
-        features["directional"] += not positional
-        features["positional"] += positional
-        features["positional w != 1"] += positional and light["position"][3] != 1
-        features["spot"] += light["spot_cutoff"] != 180
-        features["spot cutoff 90"] += light["spot_cutoff"] == 90
-        features["attenuated"] += positional and light["attenuation"] != [1.0, 0.0, 0.0]
+    rows = {row["feature"]: row["states"] for row in feature_rows(comparison)}
+    features = Counter({name: count for name, count in rows.items()})
     for s in states:
         features[f"{len(s['lights'])} lights"] += 1
-        features["local viewer"] += s["light_model"]["local_viewer"]
-        features["separate specular"] += s["light_model"]["color_control"] == "GL_SEPARATE_SPECULAR_COLOR"
-        features["shininess 0"] += s["material"]["shininess"] == 0
-        features["0 < shininess < 1"] += 0 < s["material"]["shininess"] < 1
-        features["color material off"] += s["color_material"] is None
-        if s["color_material"] is not None:
-            features[f"color material {s['color_material']['mode']}"] += 1
-            features["color material on, front untracked"] += not tracked_front_terms(s)
-        features["rigid draw modelview"] += _is_rigid(s["draw_modelview"])
+        features["color material on, front untracked"] += s["color_material"] is not None \
+            and not tracked_front_terms(s)
         inside, pairs = _inside_spot_cones(s)
         features["vertex-spot pairs"] += pairs
         features["vertex-spot pairs inside the cone"] += inside
-    print(f"\n[lit colors] coverage over {len(states)} states, {len(lights)} lights: "
-          f"{dict(sorted(features.items()))}")
-    required = ["directional", "positional", "positional w != 1", "spot", "spot cutoff 90", "attenuated",
-                "local viewer", "separate specular", "shininess 0", "0 < shininess < 1", "color material off",
-                "color material on, front untracked", "rigid draw modelview",
-                *(f"color material {mode}" for mode in COLOR_MATERIAL_MODES),
-                *(f"{n} lights" for n in range(1, 9))]
+    print(f"\n[lit colors] coverage over {len(states)} states: {dict(sorted(features.items()))}")
+    required = [name for name in rows if name not in NOT_GENERATED] + [
+        "color material on, front untracked", *(f"{n} lights" for n in range(1, 9))]
     missing = [name for name in required if features[name] == 0]
     assert not missing, f"the random states never exercise: {missing}"
+    assert all(rows[name] == 0 for name in NOT_GENERATED), "a feature in NOT_GENERATED is generated now"
     assert features["vertex-spot pairs inside the cone"] >= 0.2 * features["vertex-spot pairs"]
 
 

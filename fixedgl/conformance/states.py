@@ -18,8 +18,10 @@ A state is a JSON-serialisable dict (so it crosses the pipe to the Mesa subproce
 Every number is rounded to float32 when generated, so both implementations receive identical
 inputs. GL enums are stored by name and resolved on the module the state is applied to.
 
-This module needs only numpy: the Mesa worker imports it as a top-level module from its own
-directory, the tests import it as part of the package.
+This module needs only numpy (no GL module is imported: the Mesa worker imports it before it
+chooses PyOpenGL's platform). Also here: the float64 analysis the comparison needs (eye space,
+the distance of each vertex to a discontinuity of the lit color) and the detection of states under
+known Mesa bug A.
 """
 
 from __future__ import annotations
