@@ -271,14 +271,16 @@ def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, sta
             _emit(ctx, "lines", _corner(one, [start, (start + 1) % 3]))
 
 
+FLOAT32_MAX = float(np.finfo(np.float32).max)
 TOKENS = {"points": gl.GL_POINT_TOKEN, "lines": gl.GL_LINE_TOKEN, "triangles": gl.GL_POLYGON_TOKEN}
 
 
 def _emit(ctx: Context, kind: str, out: Emitted | None) -> None:
     if out is None or len(out.source) == 0:
         return
-    finite = np.all(np.isfinite(out.window), axis=(1, 2))
-    if not finite.all():  # a clipped vertex whose w cancelled to 0: nothing to draw there
+    # A clipped vertex whose w cancelled to (nearly) 0 has no window position GL's float32 can hold.
+    finite = np.all(np.abs(out.window) <= FLOAT32_MAX, axis=(1, 2))
+    if not finite.all():
         out = out.select(finite)
         if len(out.source) == 0:
             return
