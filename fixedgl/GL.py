@@ -34,3 +34,4 @@ from fixedgl.api.textures import *  # noqa: F403
 from fixedgl.api.viewport import glClipPlane, glDepthRange, glGetClipPlane, glPolygonMode, glViewport
 from fixedgl.api.queries import glGetBooleanv, glGetDoublev, glGetError, glGetFloatv, glGetIntegerv
 from fixedgl.errors import GLError
+from fixedgl.extensions import *  # noqa: F403

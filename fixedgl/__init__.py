@@ -13,6 +13,7 @@ from typing import Any
 
 from fixedgl.context import Context, current_context, default_context, make_current
 from fixedgl.errors import GLError
+from fixedgl.extensions import energy_check
 from fixedgl.lighting import PLAN_CACHE_STATS, PRECISIONS, Lit, state_key
 
 __version__ = "0.1.0"
@@ -21,7 +22,7 @@ __version__ = "0.1.0"
 ERROR_CHECKING = True
 
 __all__ = [
-    "Context", "ERROR_CHECKING", "GLError", "Lit", "PLAN_CACHE_STATS", "PRECISIONS",
+    "Context", "ERROR_CHECKING", "GLError", "energy_check", "Lit", "PLAN_CACHE_STATS", "PRECISIONS",
     "current_context", "default_context", "image", "light", "make_current", "save_png", "state_key",
 ]
 

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field, replace
 from typing import NamedTuple
 
 from fixedgl import constants as gl
+from fixedgl import extensions as ext
 
 Vec3 = tuple[float, float, float]
 Vec4 = tuple[float, float, float, float]
@@ -42,6 +43,9 @@ class LightState:
     constant_attenuation: float = 1.0
     linear_attenuation: float = 0.0
     quadratic_attenuation: float = 0.0
+    # fixedgl extensions (fixedgl.extensions): the falloff and its radius; GL's by default.
+    attenuation_model: int = ext.FIXEDGL_ATTENUATION_GL
+    attenuation_radius: float = ext.DEFAULT_ATTENUATION_RADIUS
 
     @property
     def directional(self) -> bool:
@@ -79,10 +83,15 @@ class LightModelState:
     local_viewer: bool = False
     two_side: bool = False
     color_control: int = gl.GL_SINGLE_COLOR
+    specular_model: int = ext.FIXEDGL_BLINN_PHONG  # a fixedgl extension (fixedgl.extensions)
 
     @property
     def separate_specular(self) -> bool:
         return self.color_control == gl.GL_SEPARATE_SPECULAR_COLOR
+
+    @property
+    def phong(self) -> bool:
+        return self.specular_model == ext.FIXEDGL_PHONG
 
 
 # Material terms ``glColorMaterial`` can make follow the current color, by mode.

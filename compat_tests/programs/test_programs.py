@@ -18,7 +18,10 @@ import pytest
 from PIL import Image
 
 ROOT = Path(__file__).resolve().parents[2]
-PROGRAMS = sorted((ROOT / "demos").glob("*.py")) + sorted((Path(__file__).parent / "legacy").glob("*.py"))
+# Programs that use fixedgl's own extensions (``from fixedgl...``) have no Mesa frame to match.
+_CANDIDATES = sorted((ROOT / "demos").glob("*.py")) + sorted((Path(__file__).parent / "legacy").glob("*.py"))
+PROGRAMS = [p for p in _CANDIDATES
+            if "from fixedgl" not in p.read_text()]
 WITHIN = 3  # of 255, per channel
 SHARE = 0.99
 TIMEOUT = 120

@@ -15,6 +15,7 @@ import numpy as np
 
 from fixedgl import constants as gl
 from fixedgl import convert
+from fixedgl import extensions as ext
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum, invalid_value
@@ -49,6 +50,9 @@ LIGHT_PARAMS: dict[int, Param] = {
     gl.GL_CONSTANT_ATTENUATION: Param("constant_attenuation", 1),
     gl.GL_LINEAR_ATTENUATION: Param("linear_attenuation", 1),
     gl.GL_QUADRATIC_ATTENUATION: Param("quadratic_attenuation", 1),
+    # fixedgl extensions (fixedgl.extensions)
+    ext.FIXEDGL_ATTENUATION_MODEL: Param("attenuation_model", 1),
+    ext.FIXEDGL_ATTENUATION_RADIUS: Param("attenuation_radius", 1),
 }
 MATERIAL_PARAMS: dict[int, Param] = {
     gl.GL_AMBIENT: Param("ambient", 4, True, "mapped"),
@@ -65,6 +69,7 @@ LIGHT_MODEL_PARAMS: dict[int, Param] = {
     gl.GL_LIGHT_MODEL_LOCAL_VIEWER: Param("local_viewer", 1),
     gl.GL_LIGHT_MODEL_TWO_SIDE: Param("two_side", 1),
     gl.GL_LIGHT_MODEL_COLOR_CONTROL: Param("color_control", 1),
+    ext.FIXEDGL_SPECULAR_MODEL: Param("specular_model", 1),  # a fixedgl extension
 }
 COLOR_CONTROLS = (gl.GL_SINGLE_COLOR, gl.GL_SEPARATE_SPECULAR_COLOR)
 QUERY_INT = {
@@ -120,6 +125,9 @@ def _as_result(values: Sequence[float] | np.ndarray, dtype: type) -> Any:
 
 # --- glLight -----------------------------------------------------------------------------------
 
+ATTENUATION_FACTORS = (gl.GL_CONSTANT_ATTENUATION, gl.GL_LINEAR_ATTENUATION, gl.GL_QUADRATIC_ATTENUATION)
+
+
 def _set_light(ctx: Context, call: str, light: int, pname: int, params: Any, integer: bool) -> None:
     index = _light_index(light)
     param = _lookup(LIGHT_PARAMS, pname, "light")
@@ -129,8 +137,16 @@ def _set_light(ctx: Context, call: str, light: int, pname: int, params: Any, int
         raise invalid_value(f"spot exponent {v} is outside [0, {MAX_SPOT_EXPONENT:g}]")
     if pname == gl.GL_SPOT_CUTOFF and (v < 0 or v > 90) and v != 180:
         raise invalid_value(f"spot cutoff {v} is outside [0, 90] and is not 180")
-    if param.count == 1 and pname != gl.GL_SPOT_EXPONENT and pname != gl.GL_SPOT_CUTOFF and v < 0:
+    if pname in ATTENUATION_FACTORS and v < 0:
         raise invalid_value(f"attenuation factor {v} is negative")
+    if pname == ext.FIXEDGL_ATTENUATION_RADIUS and not v > 0:
+        raise invalid_value(f"attenuation radius {v} is not > 0")
+    if pname == ext.FIXEDGL_ATTENUATION_MODEL:
+        if values[0] not in ext.ATTENUATION_MODELS:
+            raise invalid_enum(f"{values[0]:g} is not a FIXEDGL_ATTENUATION_* model")
+        ctx.lighting.replace_light(index, attenuation_model=convert.named(values[0], ext.ATTENUATION_MODELS))
+        ctx.touch()
+        return
     modelview = ctx.modelview
     with np.errstate(invalid="ignore", over="ignore"):  # NaN / Inf values are stored as given
         if pname == gl.GL_POSITION:
@@ -265,6 +281,10 @@ def _set_light_model(ctx: Context, call: str, pname: int, params: Any, integer: 
         if values[0] not in COLOR_CONTROLS:
             raise invalid_enum(f"{values[0]:g} is not GL_SINGLE_COLOR or GL_SEPARATE_SPECULAR_COLOR")
         change = convert.named(values[0], COLOR_CONTROLS)
+    elif pname == ext.FIXEDGL_SPECULAR_MODEL:
+        if values[0] not in ext.SPECULAR_MODELS:
+            raise invalid_enum(f"{values[0]:g} is not FIXEDGL_BLINN_PHONG or FIXEDGL_PHONG")
+        change = convert.named(values[0], ext.SPECULAR_MODELS)
     else:
         change = values[0] != 0
     ctx.lighting.model = replace(ctx.lighting.model, **{param.field: change})

@@ -15,6 +15,7 @@ import numpy as np
 
 from fixedgl import constants as gl
 from fixedgl import convert
+from fixedgl import extensions as ext
 from fixedgl.api.viewport import MAX_VIEWPORT_DIMS
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
@@ -66,6 +67,7 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     gl.GL_LIGHT_MODEL_LOCAL_VIEWER: (lambda c: c.lighting.model.local_viewer, "exact"),
     gl.GL_LIGHT_MODEL_TWO_SIDE: (lambda c: c.lighting.model.two_side, "exact"),
     gl.GL_LIGHT_MODEL_COLOR_CONTROL: (lambda c: c.lighting.model.color_control, "exact"),
+    ext.FIXEDGL_SPECULAR_MODEL: (lambda c: c.lighting.model.specular_model, "exact"),  # an extension
     gl.GL_COLOR_MATERIAL_FACE: (lambda c: c.lighting.color_material.face, "exact"),
     gl.GL_COLOR_MATERIAL_PARAMETER: (lambda c: c.lighting.color_material.mode, "exact"),
     gl.GL_SHADE_MODEL: (lambda c: c.lighting.shade_model, "exact"),

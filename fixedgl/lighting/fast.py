@@ -12,6 +12,10 @@ no cancellation happens in float32; dot products, powers and color products then
 float32. A directional light seen by the infinite viewer has a constant half vector, computed
 once. Factors are capped as in the reference (at ``CONTRIBUTION_LIMIT``; an undefined one, NaN,
 is 0) before they multiply, so their products stay finite in float32.
+
+The :mod:`fixedgl.extensions` models are in the key (``LightingKey.phong``, ``LightKey.falloff``):
+Phong's ``R . E`` replaces the half vector (formed in float64, like it), a radius falloff
+replaces the attenuation polynomial. GL states have the keys, and so the plans, they always had.
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ from fixedgl.lighting.geometry import (
     attenuation_factor,
     cutoff_cosine,
     eye_vector,
+    falloff_factor,
     light_vector,
 )
 from fixedgl.lighting.key import LightingKey, LightKey
@@ -120,11 +125,12 @@ class LightingPlan:
             to_eye = eye_vector(vertex) if key.local_viewer else None  # float64
             for light_key in key.lights:
                 light = lighting.lights[light_key.index]
-                ambient = self._add_light(light_key, light, n, vertex, to_eye, ambient, faces, materials)
+                ambient = self._add_light(light_key, light, n, normal, vertex, to_eye, ambient, faces,
+                                          materials)
             return self._combine(ambient, faces, materials, lighting)
 
-    def _add_light(self, lk: LightKey, light: LightState, n: np.ndarray, vertex: np.ndarray,
-                   to_eye: np.ndarray | None, ambient: np.ndarray, faces: _Faces,
+    def _add_light(self, lk: LightKey, light: LightState, n: np.ndarray, n64: np.ndarray,
+                   vertex: np.ndarray, to_eye: np.ndarray | None, ambient: np.ndarray, faces: _Faces,
                    materials: tuple[FaceMaterial, FaceMaterial]) -> np.ndarray:
         # float64: no cancellation, and w = 0 handled as the spec says
         vp64, distance = light_vector(np.asarray(light.position, dtype=np.float64), vertex)
@@ -134,7 +140,12 @@ class LightingPlan:
             color = _rgb(light.ambient)
             ambient = ambient + (color if weight is None else weight[:, None] * color)
         n_dot_vp = _rowdot(n, vp)
-        n_dot_h = _rowdot(n, self._half_vector(vp64, to_eye)) if lk.specular else None
+        n_dot_h = None
+        if lk.specular:
+            if self.key.phong:  # R . E is the same for both faces: -n reflects L to the same R
+                n_dot_h = self._reflection_dot_eye(n64, vp64, to_eye)
+            else:
+                n_dot_h = _rowdot(n, self._half_vector(vp64, to_eye))
         for face, sign in enumerate(faces.signs):
             facing = n_dot_vp * F32(sign)
             if lk.diffuse:
@@ -142,7 +153,8 @@ class LightingPlan:
                 w = w if weight is None else np.minimum(w * weight, LIMIT)
                 faces.diffuse[face] += w[:, None] * _rgb(light.diffuse)
             if lk.specular:
-                s = self._specular_power(facing, n_dot_h * F32(sign), materials[face].shininess,
+                base = n_dot_h if self.key.phong else n_dot_h * F32(sign)
+                s = self._specular_power(facing, base, materials[face].shininess,
                                          self.key.shininess_zero[face])
                 s = s if weight is None else np.minimum(s * weight, LIMIT)
                 faces.specular[face] += s[:, None] * _rgb(light.specular)
@@ -153,7 +165,9 @@ class LightingPlan:
                 distance: np.ndarray | None) -> np.ndarray | None:
         """``att_i * spot_i`` per vertex, or None when it is 1 everywhere."""
         weight = None
-        if lk.attenuated:
+        if lk.attenuated and lk.falloff is not None:  # an extension's radius falloff
+            weight = falloff_factor(lk.falloff, light.attenuation_radius, distance).astype(F32)
+        elif lk.attenuated:
             weight = attenuation_factor(light.attenuation, distance).astype(F32)
         if lk.spot:
             # The cone test is a discontinuity: decide it in float64, as the reference does.
@@ -171,6 +185,15 @@ class LightingPlan:
         eye, and float32 would lose the direction there. Constant for a directional light seen
         by the infinite viewer."""
         return safe_normalize(vp64 + (EYE_AT_INFINITY if to_eye is None else to_eye)).astype(F32)
+
+    @staticmethod
+    def _reflection_dot_eye(n64: np.ndarray, vp64: np.ndarray, to_eye: np.ndarray | None) -> np.ndarray:
+        """Extension (FIXEDGL_PHONG): ``R (.) E`` with ``R = 2 (L . n) n - L``, formed in float64
+        (``R . E`` near 1 is where the power is steep) and capped as the reference caps it."""
+        r = 2.0 * np.einsum("ij,ij->i", vp64, n64)[:, None] * n64 - vp64
+        r_dot_e = _rowdot(r, EYE_AT_INFINITY if to_eye is None else to_eye)
+        capped = np.minimum(np.fmax(r_dot_e, 0.0), CONTRIBUTION_LIMIT)
+        return np.where(np.isnan(r_dot_e), 0.0, capped).astype(F32)
 
     @staticmethod
     def _specular_power(n_dot_vp: np.ndarray, n_dot_h: np.ndarray, shininess: float,

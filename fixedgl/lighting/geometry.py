@@ -22,6 +22,7 @@ import math
 
 import numpy as np
 
+from fixedgl import extensions as ext
 from fixedgl.lighting.eye_space import safe_normalize
 from fixedgl.lighting.result import CONTRIBUTION_LIMIT
 
@@ -94,6 +95,23 @@ def attenuation_factor(attenuation: tuple[float, float, float], distance: np.nda
         if k2 != 0:
             denominator = denominator + k2 * distance * distance
         return capped(1.0 / denominator)
+
+
+def falloff_factor(model: int, radius: float, distance: np.ndarray) -> np.ndarray:
+    """The radius falloffs of :mod:`fixedgl.extensions` (``model`` other than GL's), in float64
+    for the fast evaluator (the reference states each one literally). An infinite distance gives
+    0, an undefined (NaN) one 0."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        ratio = np.asarray(distance, dtype=np.float64) / radius
+        if model == ext.FIXEDGL_ATTENUATION_LINEAR:
+            factor = np.maximum(1.0 - ratio, 0.0)
+        elif model == ext.FIXEDGL_ATTENUATION_QUADRATIC:
+            factor = np.square(np.maximum(1.0 - ratio, 0.0))
+        elif model == ext.FIXEDGL_ATTENUATION_SMOOTH:
+            factor = np.square(np.maximum(1.0 - ratio * ratio, 0.0))
+        else:  # FIXEDGL_ATTENUATION_GAUSSIAN
+            factor = np.exp(-(ratio * ratio))
+        return capped(factor)
 
 
 def cutoff_cosine(cutoff: float) -> float:

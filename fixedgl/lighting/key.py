@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fixedgl import extensions as ext
 from fixedgl.state import LightingState, LightState, MaterialState
 
 
@@ -28,6 +29,9 @@ class LightKey:
     ambient: bool
     diffuse: bool
     specular: bool
+    # Extension (fixedgl.extensions): the radius falloff of a positional light, None for GL's
+    # attenuation (and always for a directional light), so GL states keep their keys.
+    falloff: int | None = None
 
     @property
     def contributes(self) -> bool:
@@ -43,6 +47,7 @@ class LightingKey:
     tracked_front: tuple[str, ...]  # material terms taken from vertex colors
     tracked_back: tuple[str, ...]
     shininess_zero: tuple[bool, bool]  # (front, back): specular is just f_i s_cm s_cli
+    phong: bool = False  # extension: (R . E)^s instead of (n . h)^s
 
     @property
     def positional(self) -> bool:
@@ -54,11 +59,14 @@ def _specular_possible(material: MaterialState, tracked: tuple[str, ...]) -> boo
 
 
 def light_key(index: int, light: LightState, specular_material: bool) -> LightKey:
+    gl_attenuation = light.attenuation_model == ext.FIXEDGL_ATTENUATION_GL
+    falloff = None if light.directional or gl_attenuation else light.attenuation_model
     return LightKey(
         index=index,
         directional=light.directional,
         spot=light.is_spot,
-        attenuated=not light.directional and light.attenuation != (1.0, 0.0, 0.0),
+        attenuated=not light.directional and (light.attenuation != (1.0, 0.0, 0.0) or not gl_attenuation),
+        falloff=falloff,
         ambient=_nonzero_rgb(light.ambient),
         diffuse=_nonzero_rgb(light.diffuse),
         specular=specular_material and _nonzero_rgb(light.specular),
@@ -82,4 +90,5 @@ def lighting_key(lighting: LightingState, enabled_lights: list[int], color_mater
         tracked_front=tracked_front,
         tracked_back=tracked_back,
         shininess_zero=(lighting.front.shininess == 0, lighting.back.shininess == 0),
+        phong=model.phong,
     )

@@ -6,6 +6,9 @@ This is the evaluator the fast one is measured against: clarity over speed.
     c_pri = e_cm + a_cm*a_cs
           + sum_i att_i * spot_i * [ a_cm*a_cli + (n . VP_i) d_cm*d_cli + f_i (n . h_i)^s_rm s_cm*s_cli ]
 
+The opt-in extensions of :mod:`fixedgl.extensions` replace ``(n . h_i)`` by ``(R . E)``
+(FIXEDGL_PHONG) and ``att_i`` by a radius falloff, each stated in its own function below.
+
 Where the literal equation overflows (a light on the vertex with no constant attenuation, the
 power of an unnormalized normal) the factor is capped at ``CONTRIBUTION_LIMIT``, so a zero factor
 elsewhere still gives 0; an undefined factor (NaN: a NaN normal or position) is 0, so the terms
@@ -18,6 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from fixedgl import extensions as ext
 from fixedgl.lighting.eye_space import safe_normalize
 from fixedgl.lighting.geometry import (
     EYE_AT_INFINITY,
@@ -47,10 +51,46 @@ def vertex_to_light(light: LightState, vertex: np.ndarray) -> tuple[np.ndarray, 
 
 
 def attenuation(light: LightState, distance: np.ndarray | None) -> np.ndarray | float:
-    """``att_i = 1 / (k0 + k1 d + k2 d^2)`` for a positional light, 1 for a directional one."""
+    """``att_i = 1 / (k0 + k1 d + k2 d^2)`` for a positional light, 1 for a directional one.
+
+    With a :mod:`fixedgl.extensions` attenuation model the positional light's factor is that
+    model's falloff of ``d`` over the radius instead (a directional light stays 1)."""
     if distance is None:
         return 1.0
+    falloff = FALLOFFS.get(light.attenuation_model)
+    if falloff is not None:
+        return capped(falloff(distance, light.attenuation_radius))
     return attenuation_factor(light.attenuation, distance)
+
+
+# The extension falloffs (fixedgl.extensions), d the distance and r the radius.
+
+def linear_falloff(d: np.ndarray, r: float) -> np.ndarray:
+    """``max(0, 1 - d/r)``."""
+    return np.maximum(0.0, 1.0 - d / r)
+
+
+def quadratic_falloff(d: np.ndarray, r: float) -> np.ndarray:
+    """``max(0, 1 - d/r)^2`` (the reading fixedgl takes of the notes' "quadratic")."""
+    return np.maximum(0.0, 1.0 - d / r) ** 2
+
+
+def smooth_falloff(d: np.ndarray, r: float) -> np.ndarray:
+    """``max(0, 1 - d^2/r^2)^2``."""
+    return np.maximum(0.0, 1.0 - d**2 / r**2) ** 2
+
+
+def gaussian_falloff(d: np.ndarray, r: float) -> np.ndarray:
+    """``exp(-d^2/r^2)``."""
+    return np.exp(-(d**2) / r**2)
+
+
+FALLOFFS = {
+    ext.FIXEDGL_ATTENUATION_LINEAR: linear_falloff,
+    ext.FIXEDGL_ATTENUATION_QUADRATIC: quadratic_falloff,
+    ext.FIXEDGL_ATTENUATION_SMOOTH: smooth_falloff,
+    ext.FIXEDGL_ATTENUATION_GAUSSIAN: gaussian_falloff,
+}
 
 
 def spotlight(light: LightState, vp: np.ndarray) -> np.ndarray | float:
@@ -70,6 +110,18 @@ def half_vector(vp: np.ndarray, vertex: np.ndarray, local_viewer: bool) -> np.nd
     return safe_normalize(vp + to_eye)
 
 
+def reflection_vector(n: np.ndarray, vp: np.ndarray) -> np.ndarray:
+    """Extension (FIXEDGL_PHONG): ``R = 2 (L . n) n - L`` with ``L = VP_i``."""
+    return 2.0 * np.sum(vp * n, axis=-1)[:, None] * n - vp
+
+
+def phong_base(n: np.ndarray, vp: np.ndarray, vertex: np.ndarray, local_viewer: bool) -> np.ndarray:
+    """Extension (FIXEDGL_PHONG): ``R (.) E``, ``E`` (0, 0, 1) for the infinite viewer, else the
+    unit vector from the vertex to the eye. (For the back face, ``-n`` gives the same ``R``.)"""
+    to_eye = eye_vector(vertex) if local_viewer else EYE_AT_INFINITY
+    return dot_clamped(reflection_vector(n, vp), to_eye)
+
+
 def ambient_term(light: LightState, m: FaceMaterial) -> np.ndarray:
     """``a_cm * a_cli``."""
     return m.ambient[..., :3] * np.asarray(light.ambient[:3])
@@ -81,13 +133,14 @@ def diffuse_term(light: LightState, m: FaceMaterial, n: np.ndarray, vp: np.ndarr
 
 
 def specular_term(light: LightState, m: FaceMaterial, n: np.ndarray, vp: np.ndarray,
-                  h: np.ndarray) -> np.ndarray:
-    """``f_i (n (.) h_i)^s_rm s_cm * s_cli``, with ``f_i = 1`` only where ``n . VP_i > 0``.
+                  base: np.ndarray) -> np.ndarray:
+    """``f_i (n (.) h_i)^s_rm s_cm * s_cli``, with ``f_i = 1`` only where ``n . VP_i > 0``;
+    ``base`` is ``n (.) h_i`` (or, under FIXEDGL_PHONG, ``R (.) E``).
 
     ``0^0 = 1``: with shininess 0 the specular term is ``f_i s_cm * s_cli``.
     """
     f = np.sum(n * vp, axis=-1) > 0
-    power = capped(np.power(dot_clamped(n, h), m.shininess))  # n . h > 1 for an unnormalized normal
+    power = capped(np.power(base, m.shininess))  # n . h > 1 for an unnormalized normal
     return np.where(f, power, 0.0)[:, None] * m.specular[..., :3] * np.asarray(light.specular[:3])
 
 
@@ -102,7 +155,11 @@ def lit_face(lights: list[LightState], model: LightModelState, m: FaceMaterial,
         vp, distance = vertex_to_light(light, vertex)
         weight = capped(attenuation(light, distance) * spotlight(light, vp))
         scale = np.broadcast_to(weight, (count,))[:, None]
-        specular = specular_term(light, m, n, vp, half_vector(vp, vertex, model.local_viewer))
+        if model.phong:
+            base = phong_base(n, vp, vertex, model.local_viewer)
+        else:
+            base = dot_clamped(n, half_vector(vp, vertex, model.local_viewer))
+        specular = specular_term(light, m, n, vp, base)
         primary[:, :3] += scale * (ambient_term(light, m) + diffuse_term(light, m, n, vp))
         (secondary if model.separate_specular else primary)[:, :3] += scale * specular
     primary[:, 3] = m.diffuse[..., 3]  # alpha is the material's diffuse alpha
