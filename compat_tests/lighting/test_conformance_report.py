@@ -42,9 +42,10 @@ def test_table_figures(markdown: str) -> None:
     total = rows["all states"]
     assert int(total["states"]) == N_STATES
     compared, excluded = int(total["vertices"]), int(total["excluded"])
-    bug_a = int(total["bug A states"])
-    # 16 vertices per state: compared + excluded + the vertices of bug-A states (compared with float64)
-    assert compared + excluded <= 16 * N_STATES and compared >= 16 * (N_STATES - bug_a) - excluded
+    diverging = sum(int(total[f"bug {bug} states"]) for bug in "ABC")  # a state may count twice
+    # 16 vertices per state: compared + excluded + the vertices of known-divergence states (compared
+    # with float64)
+    assert compared + excluded <= 16 * N_STATES and compared >= 16 * (N_STATES - diverging) - excluded
     for precision in ("f32", "f64"):
         assert float(total[f"{precision} worst"]) <= 1e-3
         assert float(total[f"{precision} median"]) <= float(total[f"{precision} worst"])
@@ -57,7 +58,7 @@ def test_table_figures(markdown: str) -> None:
         else:
             assert 0 < int(row["states"]) <= N_STATES and int(row["vertices"]) <= compared, name
     assert re.search(rf"{N_STATES} random states \(seed 7\)", markdown)
-    assert "Known divergence A" in markdown and "llvmpipe" in markdown
+    assert all(f"Known divergence {bug}" in markdown for bug in "ABC") and "llvmpipe" in markdown
 
 
 def test_module_entry_point_prints_the_table() -> None:

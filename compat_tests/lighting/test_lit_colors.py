@@ -10,9 +10,14 @@ function (``fixedgl.conformance.states.apply_state``), with ``fixedgl.light`` at
 - Vertices within 1e-4 (float64) of a discontinuity of the lit color are excluded and counted:
   N.L = 0 for any light (the specular gate), the spot cone's edge, and N.H = 0 when
   0 < shininess < 1 (an unbounded slope).
-- Known Mesa bug A (shininess 0 with an attenuated or spot light: specular att*NL^NL): those
-  states are compared against fixedgl float64 instead of Mesa, counted as "known divergence A",
-  and ``test_mesa_bug_a`` shows Mesa's value departs from the specification while fixedgl's does not.
+- Known Mesa bug A (shininess 0 with an attenuated or spot light: specular att*NL^NL), bug B
+  (two-sided, color material on the back face: back G, B, A stale) and divergence C (two-sided,
+  exactly one face's shininess 0: that face's specular 0 where N.H <= 0): those states are
+  compared against fixedgl float64 instead of Mesa and counted; ``test_mesa_bug_a``,
+  ``test_mesa_bug_b`` and ``test_mesa_divergence_c`` show Mesa's values depart from the
+  specification while fixedgl's do not.
+- GL_TRIANGLES states (the two-sided ones and a few others): each vertex is compared with
+  fixedgl's front or back color, chosen by its triangle's winding in Mesa's window coordinates.
 
 Run with ``-s`` to see the figures. ``FIXEDGL_COMPAT_LIGHTING_STATES`` changes the number of states
 (default 500, 16 vertices each); ``FIXEDGL_MESA_ROUTE`` the route to Mesa (osmesa, egl, auto).
@@ -35,6 +40,7 @@ from fixedgl.conformance.compare import (
     Comparison,
     compare,
     feature_rows,
+    is_uniform_scale,
     light_with_fixedgl,
 )
 from fixedgl.conformance.mesa import MesaUnavailable, run_mesa
@@ -43,6 +49,7 @@ from fixedgl.conformance.states import (
     eye_space,
     f32,
     mesa_bug_a_applies,
+    mesa_bug_c_applies,
     random_states,
     tracked_front_terms,
     vertex_to_light,
@@ -112,7 +119,7 @@ def _inside_spot_cones(state: dict[str, Any]) -> tuple[int, int]:
 
 
 # Rows of the conformance table the random states do not generate (yet): named, not hidden.
-NOT_GENERATED = {"two-sided", "normalize off", "non-uniform scale"}
+NOT_GENERATED: set[str] = set()
 
 
 def test_random_states_cover_the_features(comparison: Comparison) -> None:
@@ -126,12 +133,30 @@ def test_random_states_cover_the_features(comparison: Comparison) -> None:
         features[f"{len(s['lights'])} lights"] += 1
         features["color material on, front untracked"] += s["color_material"] is not None \
             and not tracked_front_terms(s)
+        features["rescale normal"] += bool(s.get("rescale_normal"))
+        features["non-uniform light modelview"] += not is_uniform_scale(s["light_modelview"])
+        features["non-uniform draw modelview"] += not is_uniform_scale(s["draw_modelview"])
+        features["two-sided, front shininess 0, back not"] += bool(
+            s["light_model"]["two_side"] and s.get("back_material") and s["material"]["shininess"] == 0
+            and s["back_material"]["shininess"] != 0)
         inside, pairs = _inside_spot_cones(s)
         features["vertex-spot pairs"] += pairs
         features["vertex-spot pairs inside the cone"] += inside
     print(f"\n[lit colors] coverage over {len(states)} states: {dict(sorted(features.items()))}")
+    two_sided = np.array([s["light_model"]["two_side"] for s in states])[:, None] & comparison.versus_mesa
+    triangles = np.array([s.get("primitive") == "GL_TRIANGLES" for s in states])[:, None]
+    features["two-sided back-facing vertices compared"] = int(np.sum(two_sided & ~comparison.front))
+    features["two-sided front-facing vertices compared"] = int(np.sum(two_sided & comparison.front))
+    features["one-sided back-facing vertices compared"] = int(np.sum(
+        triangles & ~two_sided & comparison.versus_mesa & ~comparison.front))
+    for bug in "BC":
+        features[f"bug {bug} states"] = int(getattr(comparison, f"bug_{bug.lower()}").sum())
     required = [name for name in rows if name not in NOT_GENERATED] + [
-        "color material on, front untracked", *(f"{n} lights" for n in range(1, 9))]
+        "color material on, front untracked", *(f"{n} lights" for n in range(1, 9)),
+        "rescale normal", "non-uniform light modelview", "non-uniform draw modelview",
+        "two-sided, front shininess 0, back not", "two-sided back-facing vertices compared",
+        "two-sided front-facing vertices compared", "one-sided back-facing vertices compared",
+        "bug B states", "bug C states"]
     missing = [name for name in required if features[name] == 0]
     assert not missing, f"the random states never exercise: {missing}"
     assert all(rows[name] == 0 for name in NOT_GENERATED), "a feature in NOT_GENERATED is generated now"
@@ -168,17 +193,19 @@ def test_fixedgl_matches_mesa(comparison: Comparison, precision: str) -> None:
     assert error.max() <= HARD_LIMIT, _worst(comparison, precision, mask)
 
 
-def test_known_divergence_a_states_match_fixedgl_float64(comparison: Comparison) -> None:
-    """States under Mesa bug A are compared with fixedgl float64; Mesa's departure is counted."""
+def test_known_divergence_states_match_fixedgl_float64(comparison: Comparison) -> None:
+    """States under Mesa bugs A, B and C are compared with fixedgl float64; Mesa's departure is
+    counted."""
     mask = comparison.versus_float64
-    states = int(comparison.bug_a.sum())
+    states = int(comparison.known_divergence.sum())
     error32 = comparison.error("float32", against="float64")[mask]
     mesa_off = comparison.error("float64")[mask] > TOLERANCE
-    print(f"\n[lit colors] known divergence A: {states} states, {int(mask.sum())} vertices compared with "
-          f"fixedgl float64; Mesa departs by > {TOLERANCE:g} on {int(mesa_off.sum())} of them "
+    print(f"\n[lit colors] known divergences A, B, C: {states} states, {int(mask.sum())} vertices "
+          f"compared with fixedgl float64; Mesa departs by > {TOLERANCE:g} on {int(mesa_off.sum())} of them "
           f"(worst {comparison.error('float64')[mask].max():.3g}); "
           f"fixedgl float32 vs float64 worst {error32.max() if error32.size else 0:.3g}")
-    assert states > 0, "no random state hits Mesa bug A: the seed no longer exercises it"
+    for bug in "abc":
+        assert getattr(comparison, f"bug_{bug}").any(), f"no random state hits Mesa bug {bug.upper()}"
     assert np.all(error32 <= TOLERANCE), _worst(comparison, "float32", mask, against="float64")
 
 
@@ -252,6 +279,84 @@ def test_mesa_bug_a() -> None:
             np.testing.assert_allclose(mesa, weight * n_dot_l**n_dot_l, atol=1e-4)
         else:
             np.testing.assert_allclose(mesa, spec, atol=TOLERANCE)
+
+
+# --- Mesa bug B, as the random states meet it --------------------------------------------------
+
+def test_mesa_bug_b(comparison: Comparison) -> None:
+    """Bug B (two-sided lighting, color material on the back face): in the random states under
+    bug B alone, Mesa agrees with fixedgl on every front-facing vertex and on the red channel of the
+    back-facing ones, and departs on the back G, B (stale): the divergence is exactly bug B."""
+    only_b = comparison.bug_b & ~comparison.bug_a & ~comparison.bug_c
+    compared = ~comparison.excluded & only_b[:, None]
+    difference = np.abs(comparison.mesa - comparison.fixed["float64"])
+    front, back = difference[compared & comparison.front], difference[compared & ~comparison.front]
+    print(f"\n[lit colors] bug B alone: {int(only_b.sum())} states; worst front {front.max():.3g}, "
+          f"worst back per channel {np.round(back.max(axis=0), 6).tolist()}, back vertices departing "
+          f"{int(np.sum(back.max(axis=1) > TOLERANCE))} of {len(back)}")
+    assert len(front) and len(back)
+    assert front.max() <= TOLERANCE and back[:, 0].max() <= TOLERANCE
+    assert np.any(back[:, 1:3] > 0.02), "Mesa no longer shows bug B"
+
+
+# --- divergence C: back shininess 0 under a front shininess not 0 ------------------------------
+
+def _two_sided_specular_state(front_shininess: float, back_shininess: float,
+                              back_normal: list[float], facing: str = "back") -> dict[str, Any]:
+    """One clockwise (back-facing) triangle, or counter-clockwise with ``facing="front"``, lit
+    two-sided by a white specular-only directional light at (1, 0, 0.05); every vertex has the
+    object normal -``back_normal``, so the back face is lit with ``back_normal`` (and the front
+    face, in the "front" cases, with ``back_normal`` too: the object normal is then negated).
+    Infinite viewer: H = normalize(L + (0, 0, 1))."""
+    state = _specular_only_state([1, 0, 0.05, 0], [1, 0, 0], 180.0)
+    normal = -np.asarray(back_normal, dtype=np.float64) / np.linalg.norm(back_normal)
+    normal = normal if facing == "back" else -normal
+    state["material"]["shininess"] = f32(front_shininess)
+    state["back_material"] = dict(state["material"], shininess=f32(back_shininess))
+    state["light_model"]["two_side"] = True
+    state.update(vertices=[[0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]], normals=f32([normal] * 3),
+                 colors=[[1.0, 1.0, 1.0, 1.0]] * 3, primitive="GL_TRIANGLES",
+                 triangles=[[0, 1, 2] if facing == "back" else [0, 2, 1]])
+    return state
+
+
+N_DOT_H_NEGATIVE = [0.3, 0.0, -0.95]  # N.L = 0.25 > 0, N.H < 0
+N_DOT_H_POSITIVE = [0.9, 0.0, 0.3]
+_C = _two_sided_specular_state
+BUG_C_CASES = {
+    # name: (state, the specification's specular, whether divergence C applies)
+    "front 10, back 0, N.H < 0": (_C(10.0, 0.0, N_DOT_H_NEGATIVE), 1.0, True),
+    "control: front 0, back 0, N.H < 0": (_C(0.0, 0.0, N_DOT_H_NEGATIVE), 1.0, False),
+    "control: front 10, back 0, N.H > 0": (_C(10.0, 0.0, N_DOT_H_POSITIVE), 1.0, True),
+    "control: front 0, back 10, N.H > 0": (_C(0.0, 10.0, N_DOT_H_POSITIVE), None, True),
+    # the front face (shrunk by test_differential_fuzz): front shininess 0, back 1
+    "front face: front 0, back 1, N.H < 0": (_C(0.0, 1.0, N_DOT_H_NEGATIVE, "front"), 1.0, True),
+    "control: front face, front 0, back 0, N.H < 0": (_C(0.0, 0.0, N_DOT_H_NEGATIVE, "front"), 1.0,
+                                                      False),
+}
+
+
+def test_mesa_divergence_c() -> None:
+    """GL 2.1 2.14.1: each face is lit with its material; with shininess 0 the specular term is
+    f_i (N.H)^0 = 1 wherever N.L > 0. Under two-sided lighting Mesa 22.3 takes its shininess-0
+    shortcut only when both materials have shininess 0; otherwise the face with shininess 0 runs
+    llvmpipe's pow(max(N.H, 0), 0), which is 0 for N.H <= 0. fixedgl follows the specification."""
+    states = [case[0] for case in BUG_C_CASES.values()]
+    output = mesa_results(states)
+    comparison = compare(states, output)
+    print()
+    for k, (name, (state, spec, applies)) in enumerate(BUG_C_CASES.items()):
+        assert np.all(comparison.front[k] == ("front face" in name)), "the triangle faces the wrong way"
+        assert mesa_bug_c_applies(state) == applies
+        mesa, fixed = comparison.mesa[k, :, 0], comparison.fixed["float64"][k, :, 0]
+        print(f"[lit colors] divergence C, {name}: spec {spec}, Mesa {np.round(mesa, 5).tolist()}, "
+              f"fixedgl float64 {np.round(fixed, 5).tolist()}")
+        if spec is not None:
+            np.testing.assert_allclose(comparison.fixed["float32"][k, :, :3], spec, atol=TOLERANCE)
+        if name.startswith("control"):
+            np.testing.assert_allclose(mesa, fixed, atol=TOLERANCE)
+        else:
+            assert np.all(mesa == 0.0), "Mesa no longer shows divergence C"
 
 
 # --- found by this harness outside the random states' scope (GL_NORMALIZE off) -----------------

@@ -23,7 +23,7 @@ from fixedgl.conformance.compare import (
     Comparison,
     compare,
     concatenate,
-    divergence_a_summary,
+    divergence_summary,
     feature_rows,
     format_table,
 )
@@ -31,6 +31,9 @@ from fixedgl.conformance.mesa import MesaUnavailable, run_mesa
 from fixedgl.conformance.states import random_state
 
 BATCH_PER_JOB = 500
+DIVERGENCE_SOURCES = {"A": "REFERENCE.md section 2, docs/divergences.md",
+                      "B": "REFERENCE.md section 2, docs/divergences.md",
+                      "C": "found by this harness: two-sided, exactly one face's shininess 0"}
 REQUIRED_SHARE = 0.999
 DEFAULT_SEED = 2236
 
@@ -50,7 +53,7 @@ def parser() -> argparse.ArgumentParser:
 def report(comparison: Comparison, seed: int, elapsed: float, markdown: bool = False) -> str:
     output = comparison.mesa_output
     rows = feature_rows(comparison)
-    a = divergence_a_summary(comparison)
+    divergences = {bug: divergence_summary(comparison, bug) for bug in ("A", "B", "C")}
     total = comparison.excluded.size
     excluded = int(comparison.excluded.sum())
     kinds = ", ".join(f"{k} {v}" for k, v in sorted(comparison.exclusion_kinds.items()))
@@ -64,14 +67,17 @@ def report(comparison: Comparison, seed: int, elapsed: float, markdown: bool = F
         "",
         f"Error: the largest RGBA difference of a vertex's primary color; \"within\": share of compared "
         f"vertices within {TOLERANCE:g}. Excluded: {excluded} vertices within {MARGIN:g} of a discontinuity "
-        f"({kinds}). Known Mesa bug A states are compared with fixedgl float64 instead (below).",
+        f"({kinds}). Triangles (two-sided states and a few others) are compared with fixedgl's front or "
+        f"back color by their winding in Mesa's window coordinates. Known Mesa bug A, B and C states are "
+        f"compared with fixedgl float64 instead (below).",
         "",
         format_table(rows, markdown=markdown),
         "",
-        f"Known divergence A (REFERENCE.md section 2, docs/divergences.md): {a['states']} states, "
-        f"{a['vertices']} vertices compared with fixedgl float64; Mesa departs by more than {TOLERANCE:g} on "
-        f"{a['mesa departs']} of them (worst {a['mesa worst']:.3g}); fixedgl float32 vs float64 worst "
-        f"{a['float32 vs float64 worst']:.3g}.",
+        *(f"Known divergence {bug} ({DIVERGENCE_SOURCES[bug]}): {d['states']} states, "
+          f"{d['vertices']} vertices compared with fixedgl float64; Mesa departs by more than "
+          f"{TOLERANCE:g} on "
+          f"{d['mesa departs']} of them (worst {d['mesa worst']:.3g}); fixedgl float32 vs float64 worst "
+          f"{d['float32 vs float64 worst']:.3g}." for bug, d in divergences.items()),
     ]
     return "\n".join(lines) + "\n"
 

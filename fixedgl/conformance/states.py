@@ -8,8 +8,12 @@ A state is a JSON-serialisable dict (so it crosses the pipe to the Mesa subproce
                   "spot_exponent", "spot_cutoff", "attenuation"}, ...],   # the enabled lights
       "light_model": {"ambient", "local_viewer", "two_side", "color_control"},
       "material": {"ambient", "diffuse", "specular", "emission", "shininess"},   # both faces
+      "back_material": None (the back face gets "material") or a second material for GL_BACK,
       "color_material": None or {"face", "mode"},                       # GL enum names
-      "normalize": bool,
+      "normalize": bool, "rescale_normal": bool (absent: False),
+      "primitive": "GL_POINTS" (absent: the same) or "GL_TRIANGLES",
+      "triangles": (T, 3) vertex indices, drawn for GL_TRIANGLES; every vertex is in one at least,
+                   and its color is read from the first triangle that holds it,
       "light_modelview": 16 floats, column-major: current at glLightfv(GL_POSITION/SPOT_DIRECTION)
       "draw_modelview": 16 floats, column-major: current while the vertices are lit
       "vertices": (N, 3), "normals": (N, 3), "colors": (N, 4)
@@ -76,12 +80,24 @@ def _rotation(rng: np.random.Generator) -> np.ndarray:
     ])
 
 
-def random_modelview(rng: np.random.Generator, max_translation: float = 3.0) -> list[float]:
-    """Rotation, uniform scale (1 in a third of the cases: a rigid matrix) and translation,
-    as 16 float32 values in GL's column-major order."""
-    scale = 1.0 if rng.random() < 1 / 3 else rng.uniform(0.5, 2.0)
+MODELVIEW_KINDS = ("rigid", "uniform", "non-uniform")
+
+
+def random_modelview(rng: np.random.Generator, max_translation: float = 3.0, kind: str | None = None,
+                     scales: tuple[float, float] = (0.5, 2.0)) -> list[float]:
+    """A modelview of ``kind``: "rigid" (rotation and translation), "uniform" (times a uniform
+    scale in ``scales``) or "non-uniform" (rotation * diag(3 scales in ``scales``) * rotation, so the
+    axes of the scale are random); None: rigid in a third of the cases, else uniform. As 16 float32
+    values in GL's column-major order."""
+    if kind is None:
+        kind = "rigid" if rng.random() < 1 / 3 else "uniform"
     m = np.eye(4)
-    m[:3, :3] = _rotation(rng) * scale
+    if kind == "rigid":
+        m[:3, :3] = _rotation(rng)
+    elif kind == "uniform":
+        m[:3, :3] = _rotation(rng) * rng.uniform(*scales)
+    else:
+        m[:3, :3] = _rotation(rng) @ np.diag(rng.uniform(*scales, 3)) @ _rotation(rng)
     m[:3, 3] = rng.uniform(-max_translation, max_translation, 3)
     return f32(m.T.reshape(-1))
 
@@ -148,8 +164,52 @@ def random_shininess(rng: np.random.Generator) -> float:
     return f32(rng.uniform(0.0, 128.0))
 
 
+def random_material(rng: np.random.Generator) -> dict[str, Any]:
+    return {
+        "ambient": _color(rng),
+        "diffuse": _color(rng),
+        "specular": _color(rng, 1.0, 0.1),
+        "emission": _color(rng, 0.3, 0.5),
+        "shininess": random_shininess(rng),
+    }
+
+
+def _weighted_kind(rng: np.random.Generator) -> str:
+    u = rng.random()
+    return "rigid" if u < 0.25 else "uniform" if u < 0.65 else "non-uniform"
+
+
+def triangle_list(count: int) -> list[list[int]]:
+    """Triangles that hold every one of ``count`` (>= 3) vertices: consecutive triples, and when
+    ``count`` is not a multiple of 3, one more triangle of the last vertices and the first ones."""
+    triangles = [[i, i + 1, i + 2] for i in range(0, count - 2, 3)]
+    rest = list(range(3 * len(triangles), count))
+    if rest:
+        triangles.append(rest + list(range(3 - len(rest))))
+    return triangles
+
+
+def alternate_windings(triangles: list[list[int]], eye_vertices: np.ndarray) -> list[list[int]]:
+    """Reorder each triangle so that they alternate counter-clockwise, clockwise, ... in window
+    space (the orthographic projection keeps eye x, y: their winding is the window's)."""
+    wound = []
+    for k, (a, b, c) in enumerate(triangles):
+        e1, e2 = eye_vertices[b, :2] - eye_vertices[a, :2], eye_vertices[c, :2] - eye_vertices[a, :2]
+        ccw = e1[0] * e2[1] - e1[1] * e2[0] > 0
+        wound.append([a, b, c] if ccw == (k % 2 == 0) else [a, c, b])
+    return wound
+
+
 def random_state(rng: np.random.Generator, n_vertices: int = 16) -> dict[str, Any]:
-    """A random lighting state with ``n_vertices`` random vertices, normals and colors."""
+    """A random lighting state with ``n_vertices`` random vertices, normals and colors.
+
+    Normals: 60 % of the states GL_NORMALIZE on, any normal lengths, modelviews rigid, uniformly
+    or non-uniformly scaled (at light time and at draw time independently); 20 % GL_NORMALIZE off
+    with unit object normals and a rigid or uniformly scaled draw modelview (scale >= 0.7: a
+    shorter normal cannot overflow (N.H)^128 in float32); 20 % GL_RESCALE_NORMAL with unit object
+    normals under a rigid or uniformly scaled draw modelview (where rescaling is exact).
+    A third of the states light two-sided, drawn as GL_TRIANGLES of alternating window-space
+    winding, with a separate back material in most; a few one-sided states draw triangles too."""
     n_lights = int(rng.integers(1, MAX_LIGHTS + 1))
     indices = sorted(rng.choice(MAX_LIGHTS, size=n_lights, replace=False).tolist())
     # Keep many channels below the clamp: with many bright lights everything saturates at 1.
@@ -158,36 +218,49 @@ def random_state(rng: np.random.Generator, n_vertices: int = 16) -> dict[str, An
     if rng.random() < 0.5:
         color_material = {"face": str(rng.choice(COLOR_MATERIAL_FACES)),
                           "mode": str(rng.choice(COLOR_MATERIAL_MODES))}
-    normals = np.array([_unit_vector(rng) * rng.uniform(0.2, 5.0) for _ in range(n_vertices)])
-    light_modelview, draw_modelview = random_modelview(rng), random_modelview(rng)
+    u = rng.random()
+    normal_mode = "normalize" if u < 0.6 else "off" if u < 0.8 else "rescale"
+    light_modelview = random_modelview(rng, kind=_weighted_kind(rng))
+    if normal_mode == "normalize":
+        normals = np.array([_unit_vector(rng) * rng.uniform(0.2, 5.0) for _ in range(n_vertices)])
+        draw_modelview = random_modelview(rng, kind=_weighted_kind(rng))
+    else:
+        normals = np.array([_unit_vector(rng) for _ in range(n_vertices)])
+        kind = "rigid" if rng.random() < 0.4 else "uniform"
+        scales = (0.7, 2.0) if normal_mode == "off" else (0.5, 2.0)
+        draw_modelview = random_modelview(rng, kind=kind, scales=scales)
     vertices = f32(rng.uniform(-2.0, 2.0, (n_vertices, 3)))
     lights = [random_light(rng, i, brightness) for i in indices]
     for light in lights:
         if light["spot_cutoff"] != 180.0 and rng.random() < 0.6:
             _aim_spot(rng, light, light_modelview, draw_modelview, vertices)
-    return {
+    two_side = bool(rng.random() < 1 / 3) and n_vertices >= 3
+    triangles = two_side or (n_vertices >= 3 and rng.random() < 0.1)
+    material = random_material(rng)
+    back_material = random_material(rng) if two_side and rng.random() < 0.75 else None
+    state = {
         "lights": lights,
         "light_model": {
             "ambient": _color(rng, 0.5),
             "local_viewer": bool(rng.random() < 0.5),
-            "two_side": False,
+            "two_side": two_side,
             "color_control": "GL_SEPARATE_SPECULAR_COLOR" if rng.random() < 0.3 else "GL_SINGLE_COLOR",
         },
-        "material": {
-            "ambient": _color(rng),
-            "diffuse": _color(rng),
-            "specular": _color(rng, 1.0, 0.1),
-            "emission": _color(rng, 0.3, 0.5),
-            "shininess": random_shininess(rng),
-        },
+        "material": material,
+        "back_material": back_material,
         "color_material": color_material,
-        "normalize": True,
+        "normalize": normal_mode == "normalize",
+        "rescale_normal": normal_mode == "rescale",
         "light_modelview": light_modelview,
         "draw_modelview": draw_modelview,
         "vertices": vertices,
         "normals": f32(normals),
         "colors": f32(rng.uniform(0.0, 1.0, (n_vertices, 4))),
+        "primitive": "GL_TRIANGLES" if triangles else "GL_POINTS",
     }
+    if triangles:
+        state["triangles"] = alternate_windings(triangle_list(n_vertices), eye_space(state)["vertices"])
+    return state
 
 
 def random_states(seed: int, count: int, n_vertices: int = 16) -> list[dict[str, Any]]:
@@ -216,7 +289,7 @@ def apply_state(GL: Any, state: dict[str, Any]) -> None:
     GL.glDisable(GL.GL_COLOR_MATERIAL)  # first, so the glMaterial calls below are not ignored
     GL.glEnable(GL.GL_LIGHTING)
     (GL.glEnable if state["normalize"] else GL.glDisable)(GL.GL_NORMALIZE)
-    GL.glDisable(GL.GL_RESCALE_NORMAL)
+    (GL.glEnable if state.get("rescale_normal") else GL.glDisable)(GL.GL_RESCALE_NORMAL)
     for i in range(MAX_LIGHTS):
         GL.glDisable(GL.GL_LIGHT0 + i)
     for light in state["lights"]:
@@ -237,10 +310,13 @@ def apply_state(GL: Any, state: dict[str, Any]) -> None:
     GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, int(model["two_side"]))
     GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, enum(model["color_control"]))
 
-    material = state["material"]
-    for key, pname in MATERIAL_COLOR_PNAMES:
-        GL.glMaterialfv(GL.GL_FRONT_AND_BACK, enum(pname), material[key])
-    GL.glMaterialf(GL.GL_FRONT_AND_BACK, GL.GL_SHININESS, material["shininess"])
+    back = state.get("back_material")
+    faces = [(GL.GL_FRONT_AND_BACK, state["material"])] if back is None else \
+        [(GL.GL_FRONT, state["material"]), (GL.GL_BACK, back)]
+    for face, material in faces:
+        for key, pname in MATERIAL_COLOR_PNAMES:
+            GL.glMaterialfv(face, enum(pname), material[key])
+        GL.glMaterialf(face, GL.GL_SHININESS, material["shininess"])
     tracking = state["color_material"]
     if tracking is not None:
         GL.glColorMaterial(enum(tracking["face"]), enum(tracking["mode"]))
@@ -257,6 +333,20 @@ def _matrix(column_major: list[float]) -> np.ndarray:
 
 def _normalize(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def materials(state: dict[str, Any]) -> list[dict[str, Any]]:
+    """The materials that light some vertex: the front one, and the back one when two-sided."""
+    back = state.get("back_material")
+    return [state["material"]] + ([back] if back is not None and state["light_model"]["two_side"] else [])
+
+
+def tracked_terms(state: dict[str, Any]) -> tuple[str, ...]:
+    """The terms color material tracks on a face that lights some vertex."""
+    tracking = state["color_material"]
+    if tracking is None or (tracking["face"] == "GL_BACK" and not state["light_model"]["two_side"]):
+        return ()
+    return TRACKED_TERMS[tracking["mode"]]
 
 
 def tracked_front_terms(state: dict[str, Any]) -> tuple[str, ...]:
@@ -276,6 +366,8 @@ def eye_space(state: dict[str, Any]) -> dict[str, Any]:
     eye_n = n @ np.linalg.inv(draw_mv[:3, :3])  # (M^-T n) as rows
     if state["normalize"]:
         eye_n = _normalize(eye_n)
+    elif state.get("rescale_normal"):
+        eye_n = eye_n / np.linalg.norm(np.linalg.inv(draw_mv[:3, :3])[2])  # GL 2.1 2.11.3
     lights = []
     for light in state["lights"]:
         position = light_mv @ np.asarray(light["position"], dtype=np.float64)
@@ -302,7 +394,7 @@ def discontinuity_margins(state: dict[str, Any]) -> dict[str, np.ndarray]:
     count = len(eye_v)
     local_viewer = state["light_model"]["local_viewer"]
     to_eye = _normalize(-eye_v) if local_viewer else np.array([0.0, 0.0, 1.0])
-    shininess = state["material"]["shininess"]
+    shininess = [m["shininess"] for m in materials(state)]
     margins = {key: np.full(count, np.inf) for key in ("n_dot_l", "spot_cutoff", "n_dot_h")}
     for light, eye_light in zip(state["lights"], eye["lights"], strict=True):
         vp, _ = vertex_to_light(eye_v, eye_light["position"])
@@ -311,7 +403,7 @@ def discontinuity_margins(state: dict[str, Any]) -> dict[str, np.ndarray]:
             cosine = -vp @ eye_light["spot_direction"]
             edge = np.abs(cosine - np.cos(np.radians(light["spot_cutoff"])))
             np.minimum(margins["spot_cutoff"], edge, out=margins["spot_cutoff"])
-        if 0.0 < shininess < 1.0:
+        if any(0.0 < s < 1.0 for s in shininess):
             h = _normalize(vp + to_eye)
             np.minimum(margins["n_dot_h"], np.abs(np.sum(eye_n * h, axis=-1)), out=margins["n_dot_h"])
     return margins
@@ -324,11 +416,12 @@ def _nonzero(rgb: list[float]) -> bool:
 def mesa_bug_a_applies(state: dict[str, Any]) -> bool:
     """Known Mesa bug A (REFERENCE section 2): with shininess 0, a light that is attenuated
     (positional, attenuation other than (1, 0, 0)) or a spot light gets specular att*NL^NL
-    instead of att*f_i. True when the state has such a light with a live specular term."""
-    material = state["material"]
-    if material["shininess"] != 0.0:
+    instead of att*f_i. True when the state has such a light with a live specular term (on the
+    front material, or on the back one under two-sided lighting)."""
+    lit = [m for m in materials(state) if m["shininess"] == 0.0]
+    if not lit:
         return False
-    if not (_nonzero(material["specular"]) or "specular" in tracked_front_terms(state)):
+    if not (any(_nonzero(m["specular"]) for m in lit) or "specular" in tracked_terms(state)):
         return False
     for light in state["lights"]:
         if not _nonzero(light["specular"]):
@@ -338,3 +431,24 @@ def mesa_bug_a_applies(state: dict[str, Any]) -> bool:
         if attenuated or light["spot_cutoff"] != 180.0:
             return True
     return False
+
+
+def mesa_bug_b_applies(state: dict[str, Any]) -> bool:
+    """Known Mesa bug B (REFERENCE section 2, fixed in Mesa 23.1): two-sided lighting with
+    per-vertex back materials (color material on the back face) leaves the back color's G, B, A
+    stale. True for two-sided states with color material on GL_BACK or GL_FRONT_AND_BACK."""
+    tracking = state["color_material"]
+    return bool(state["light_model"]["two_side"]) and tracking is not None \
+        and tracking["face"] in ("GL_BACK", "GL_FRONT_AND_BACK")
+
+
+def mesa_bug_c_applies(state: dict[str, Any]) -> bool:
+    """Known Mesa divergence C (found by this harness, Mesa 22.3.6): under two-sided lighting
+    Mesa's shininess-0 shortcut (specular f_i where N.L > 0) is taken only when both materials have
+    shininess 0. When exactly one has, that face runs the general power, and llvmpipe's
+    pow(0, 0) = 0: a vertex lit by that face with N.L > 0 and N.H <= 0 gets specular 0 instead of
+    the specification's (N.H)^0 = 1 (GL 2.1 section 2.14.1). True for two-sided states with a back
+    material where exactly one of the two shininesses is 0."""
+    back = state.get("back_material")
+    return bool(state["light_model"]["two_side"]) and back is not None \
+        and (back["shininess"] == 0.0) != (state["material"]["shininess"] == 0.0)

@@ -5,7 +5,10 @@
 Input ``{"states": [state, ...]}`` (see :mod:`fixedgl.conformance.states`). For each state the
 worker applies it to a Mesa context, then in GL_FEEDBACK mode with GL_3D_COLOR draws one GL_POINTS
 primitive with glColor4f / glNormal3f / glVertex3f per vertex. Each point comes back as
-GL_POINT_TOKEN followed by window x, y, z and the clamped primary color r, g, b, a. Output
+GL_POINT_TOKEN followed by window x, y, z and the clamped primary color r, g, b, a. A GL_TRIANGLES
+state draws ``state["triangles"]`` instead; each comes back as GL_POLYGON_TOKEN, 3, and three
+such vertices (the back color when two-sided and facing away), and each vertex is reported from
+the first triangle that holds it. Output
 ``{"route", "renderer", "version", "results": [{"primary": (N, 4) or None, "window": (N, 3),
 "error"}]}``, or ``{"error": ...}`` (exit status 2) when no context can be made.
 
@@ -147,12 +150,20 @@ def egl_context(GL: Any) -> Iterator[None]:
 
 
 def draw_feedback(GL: Any, raw: Any, state: dict) -> dict:
-    """Apply ``state`` and read back the lit primary color of every vertex."""
+    """Apply ``state`` and read back the lit primary color and window coordinates of every vertex.
+
+    GL_POINTS states: one point per vertex. GL_TRIANGLES states: the triangles of
+    ``state["triangles"]``, each vertex read from the first triangle that holds it (feedback gives
+    a two-sided triangle's back colors when it faces away in window space)."""
     from fixedgl.conformance.states import apply_state
 
     vertices, normals, colors = state["vertices"], state["normals"], state["colors"]
     count = len(vertices)
-    size = VALUES_PER_POINT * count + 16
+    triangles = state.get("triangles") if state.get("primitive") == "GL_TRIANGLES" else None
+    order = [i for triangle in triangles for i in triangle] if triangles else list(range(count))
+    # A point: token, x, y, z, r, g, b, a; a triangle: token, 3, and x, y, z, r, g, b, a per vertex.
+    expected = len(triangles) * (2 + 3 * (VALUES_PER_POINT - 1)) if triangles else VALUES_PER_POINT * count
+    size = expected + 16
     buffer = (ctypes.c_float * size)()
     apply_state(GL, state)
     error = GL.glGetError()
@@ -160,24 +171,37 @@ def draw_feedback(GL: Any, raw: Any, state: dict) -> dict:
         return {"primary": None, "window": None, "error": f"glGetError {error:#x} after setting the state"}
     raw.glFeedbackBuffer(size, GL.GL_3D_COLOR, buffer)
     raw.glRenderMode(GL.GL_FEEDBACK)
-    GL.glBegin(GL.GL_POINTS)
-    for v, n, c in zip(vertices, normals, colors, strict=True):
-        GL.glColor4f(*c)
-        GL.glNormal3f(*n)
-        GL.glVertex3f(*v)
+    GL.glBegin(GL.GL_TRIANGLES if triangles else GL.GL_POINTS)
+    for i in order:
+        GL.glColor4f(*colors[i])
+        GL.glNormal3f(*normals[i])
+        GL.glVertex3f(*vertices[i])
     GL.glEnd()
     written = raw.glRenderMode(GL.GL_RENDER)
     error = GL.glGetError()
     if error:
         return {"primary": None, "window": None, "error": f"glGetError {error:#x} after drawing"}
     values = list(buffer[:max(written, 0)])
-    if written != VALUES_PER_POINT * count:
+    what = f"{len(triangles)} triangles" if triangles else f"{count} points"
+    if written != expected:
         return {"primary": None, "window": None,
-                "error": f"feedback returned {written} values for {count} points (clipped or overflow)"}
-    points = [values[i:i + VALUES_PER_POINT] for i in range(0, written, VALUES_PER_POINT)]
-    if any(int(p[0]) != int(GL.GL_POINT_TOKEN) for p in points):
-        return {"primary": None, "window": None,
-                "error": "feedback buffer holds a token other than GL_POINT_TOKEN"}
+                "error": f"feedback returned {written} values for {what} (clipped, culled or overflow)"}
+    if triangles:
+        stride = 2 + 3 * (VALUES_PER_POINT - 1)
+        records = [values[i:i + stride] for i in range(0, written, stride)]
+        if any(int(r[0]) != int(GL.GL_POLYGON_TOKEN) or int(r[1]) != 3 for r in records):
+            return {"primary": None, "window": None,
+                    "error": "feedback buffer holds something other than 3-vertex GL_POLYGON_TOKENs"}
+        per_vertex: dict[int, list[float]] = {}
+        for triangle, record in zip(triangles, records, strict=True):
+            for k, i in enumerate(triangle):
+                per_vertex.setdefault(i, record[2 + 7 * k:2 + 7 * (k + 1)])
+        points = [[0.0, *per_vertex[i]] for i in range(count)]
+    else:
+        points = [values[i:i + VALUES_PER_POINT] for i in range(0, written, VALUES_PER_POINT)]
+        if any(int(p[0]) != int(GL.GL_POINT_TOKEN) for p in points):
+            return {"primary": None, "window": None,
+                    "error": "feedback buffer holds a token other than GL_POINT_TOKEN"}
     return {"primary": [p[4:8] for p in points], "window": [p[1:4] for p in points], "error": None}
 
 
