@@ -74,6 +74,12 @@ def _stability(args: argparse.Namespace) -> int:
     return 1 if failures else 0
 
 
+def _bench(args: argparse.Namespace) -> int:
+    from fixedgl.bench.run import main as bench
+
+    return bench(args.vertices, args.repeats)
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["conformance"]:  # its own options: fixedgl.conformance.cli
@@ -100,6 +106,11 @@ def main(argv: list[str] | None = None) -> int:
         "stability", help="error growth against world offset, exponent and normal length; the contract "
                           "over the degenerate-case catalogue")
     stability.set_defaults(run=_stability)
+    bench = commands.add_parser("bench", help="fixedgl.light's precisions and Mesa llvmpipe on the three "
+                                              "benchmark scenes, side by side")
+    bench.add_argument("--vertices", type=int, default=1_000_000)
+    bench.add_argument("--repeats", type=int, default=3)
+    bench.set_defaults(run=lambda args: _bench(args))
     commands.add_parser("conformance", help="random lighting states through real Mesa and fixedgl: "
                                             "a table per feature (--states N --jobs J --markdown FILE)")
     args = parser.parse_args(argv)
