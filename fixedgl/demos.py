@@ -6,6 +6,8 @@ Each pixel of the image is one vertex of an analytic unit sphere (its point and 
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 import fixedgl
@@ -14,9 +16,10 @@ import fixedgl.GL as gl
 SPHERE_CENTER = np.array([0.0, 0.0, -3.0])
 
 
-def lecture_state() -> None:
+def lecture_state(gl: Any = gl) -> None:
     """The course's example: light at (0, -10, 0, 1) with ambient .1, diffuse .9, specular 1; red
-    material, white specular, shininess 50; local viewer on; one-sided."""
+    material, white specular, shininess 50; local viewer on; one-sided. ``gl``: the GL module to
+    set it on (fixedgl.GL, or PyOpenGL's for Mesa)."""
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
     gl.glEnable(gl.GL_LIGHTING)

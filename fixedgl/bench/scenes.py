@@ -21,16 +21,9 @@ def directional_diffuse(gl: GLModule) -> None:
 
 def lecture(gl: GLModule) -> None:
     """(b) the lecture's state: local light at (0, -10, 0, 1), local viewer, shininess 50."""
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, -10.0, 0.0, 1.0))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, (0.1, 0.1, 0.1, 1.0))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.9, 0.9, 0.9, 1.0))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (1.0, 0.0, 0.0, 1.0))
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
-    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 50.0)
-    gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 1)
+    from fixedgl.demos import lecture_state
+
+    lecture_state(gl)
     gl.glEnable(gl.GL_NORMALIZE)
 
 

@@ -9,17 +9,13 @@ from typing import Any
 
 from fixedgl import constants as gl
 from fixedgl import convert
+from fixedgl.errors import DESCRIPTIONS
 from fixedgl.glu import constants as glu
 
 # libGLU 9.0's messages for GL errors, GLU errors and the tessellator and NURBS errors.
 _GL_ERRORS = {
     gl.GL_NO_ERROR: b"no error",
-    gl.GL_INVALID_ENUM: b"invalid enumerant",
-    gl.GL_INVALID_VALUE: b"invalid value",
-    gl.GL_INVALID_OPERATION: b"invalid operation",
-    gl.GL_STACK_OVERFLOW: b"stack overflow",
-    gl.GL_STACK_UNDERFLOW: b"stack underflow",
-    gl.GL_OUT_OF_MEMORY: b"out of memory",
+    **DESCRIPTIONS,  # the GL errors, as GLError describes them
     0x0506: b"invalid framebuffer operation",  # GL_INVALID_FRAMEBUFFER_OPERATION
     0x8031: b"table too large",  # GL_TABLE_TOO_LARGE
     glu.GLU_INVALID_ENUM: b"invalid enumerant",
