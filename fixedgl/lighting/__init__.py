@@ -16,11 +16,12 @@ from fixedgl import constants as gl
 from fixedgl import convert
 from fixedgl.lighting.eye_space import eye_normals, eye_positions
 from fixedgl.lighting.fast import PLAN_CACHE_STATS, plan_for
+from fixedgl.lighting.kernels import FUSED_MIN_VERTICES, fused_available
 from fixedgl.lighting.key import LightingKey, lighting_key
 from fixedgl.lighting.materials import face_material
 from fixedgl.lighting.reference import light_reference
 from fixedgl.lighting.result import Lit, clamp_color
-from fixedgl.state import MAX_LIGHTS, MaterialState
+from fixedgl.state import MAX_LIGHTS, LightingState, MaterialState
 
 if TYPE_CHECKING:
     from fixedgl.context import Context
@@ -31,7 +32,10 @@ __all__ = ["Lit", "LightingKey", "PLAN_CACHE_STATS", "PRECISIONS", "light_arrays
 
 
 def _array(name: str, value: Any, widths: tuple[int, ...], count: int | None) -> np.ndarray:
-    array = convert.numeric_array(f"fixedgl.light: {name}", value, "an array of numbers")
+    if isinstance(value, np.ndarray) and value.dtype in (np.float32, np.float64):
+        array = value  # read as it is: float32 and float64 arrays are not copied
+    else:
+        array = convert.numeric_array(f"fixedgl.light: {name}", value, "an array of numbers")
     if array.ndim == 1 and count is not None and array.shape[0] in widths:
         array = np.broadcast_to(array, (count, array.shape[0]))  # one value for every vertex
     if array.ndim != 2 or array.shape[1] not in widths:
@@ -73,13 +77,43 @@ def light_arrays(ctx: Context, vertices: Any, normals: Any = None, colors: Any =
     """
     if precision not in PRECISIONS:
         raise ValueError(f"fixedgl.light: precision must be one of {PRECISIONS}, got {precision!r}")
-    v = _homogeneous(_array("vertices", vertices, (3, 4), None))
+    v = _array("vertices", vertices, (3, 4), None)
     count = len(v)
     n = _array("normals", ctx.current.normal if normals is None else normals, (3,), count)
     c = _rgba(_array("colors", ctx.current.color if colors is None else colors, (3, 4), count))
-    modelview = ctx.modelview
-    eye_vertex = eye_positions(modelview, v)
+    if precision == "float32" and ctx.enabled[gl.GL_LIGHTING]:
+        lit = _light_fused(ctx, ctx.lighting, v, False, n, c)
+        if lit is not None:
+            return lit
+    eye_vertex = eye_positions(ctx.modelview, _homogeneous(v))
     return light_eye_space(ctx, eye_vertex, n, c, precision=precision)
+
+
+def _normal_mode(ctx: Context) -> str:
+    if ctx.enabled[gl.GL_NORMALIZE]:
+        return "normalize"
+    return "rescale" if ctx.enabled[gl.GL_RESCALE_NORMAL] else "none"
+
+
+def _light_fused(ctx: Context, lighting: LightingState, positions: np.ndarray, eye_input: bool,
+                 normals: np.ndarray, colors: np.ndarray) -> Lit | None:
+    """The fused kernel's result (:mod:`fixedgl.lighting.fused`), or None where it does not apply
+    (numba missing, a small batch, an extension's model, extreme state values)."""
+    if not fused_available() or len(positions) < FUSED_MIN_VERTICES:
+        return None
+    from fixedgl.lighting.fused import light_fused
+
+    color_material = ctx.enabled[gl.GL_COLOR_MATERIAL]
+    key = lighting_key(lighting, enabled_lights(ctx), color_material)
+
+    def relight(rows: np.ndarray) -> Lit:
+        eye = positions[rows] if eye_input else eye_positions(ctx.modelview, _homogeneous(positions[rows]))
+        exact = _light_eye_space(ctx, lighting, eye, normals[rows], colors[rows], "float64")
+        return Lit(*(None if c is None else c.astype(np.float32) for c in
+                     (exact.primary, exact.secondary, exact.back_primary, exact.back_secondary)))
+
+    return light_fused(key, lighting, (lighting.front, lighting.back), ctx.modelview, _normal_mode(ctx),
+                       positions, eye_input, normals, colors if color_material else None, relight)
 
 
 def light_eye_space(ctx: Context, eye_vertex: np.ndarray, normals: np.ndarray, colors: np.ndarray, *,
@@ -95,12 +129,21 @@ def light_eye_space(ctx: Context, eye_vertex: np.ndarray, normals: np.ndarray, c
     if not ctx.enabled[gl.GL_LIGHTING]:
         secondary = np.broadcast_to(np.asarray(ctx.current.secondary_color), (count, 4))
         return Lit(clamp_color(colors).astype(dtype), clamp_color(secondary).astype(dtype))
-    modelview = ctx.modelview
-    eye_normal = eye_normals(modelview, normals, ctx.enabled[gl.GL_NORMALIZE],
-                             ctx.enabled[gl.GL_RESCALE_NORMAL])
     lighting = ctx.lighting
     if materials is not None:
         lighting = replace(lighting, front=materials[0], back=materials[1])
+    if precision == "float32":
+        lit = _light_fused(ctx, lighting, eye_vertex, True, normals, colors)
+        if lit is not None:
+            return lit
+    return _light_eye_space(ctx, lighting, eye_vertex, normals, colors, precision)
+
+
+def _light_eye_space(ctx: Context, lighting: LightingState, eye_vertex: np.ndarray, normals: np.ndarray,
+                     colors: np.ndarray, precision: str) -> Lit:
+    """The numpy evaluators: the float64 reference or the float32 plan of the state's key."""
+    eye_normal = eye_normals(ctx.modelview, normals, ctx.enabled[gl.GL_NORMALIZE],
+                             ctx.enabled[gl.GL_RESCALE_NORMAL])
     tracking = lighting.color_material if ctx.enabled[gl.GL_COLOR_MATERIAL] else None
     front = face_material(lighting.front, "front", tracking, colors)
     back = face_material(lighting.back, "back", tracking, colors)

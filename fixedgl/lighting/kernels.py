@@ -1,0 +1,43 @@
+"""Which float32 evaluator runs: the fused numba kernels or the numpy plans.
+
+The fused kernels (:mod:`fixedgl.lighting.fused`) need numba; without it, or with
+``FIXEDGL_KERNELS=numpy`` in the environment, or after ``use_kernels("numpy")``, every batch
+runs in the numpy plan of its key (:mod:`fixedgl.lighting.fast`). Both give the same colors to
+within float32 rounding; only the cost differs. numba is imported on first use, not at
+``import fixedgl``.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+
+KERNELS = ("fused", "numpy")
+# Batches smaller than this use the numpy plan: per-call overheads dominate there, and a first
+# compile of a key costs about a second.
+FUSED_MIN_VERTICES = 4096
+
+_choice = os.environ.get("FIXEDGL_KERNELS", "fused")
+_numba_present: bool | None = None
+
+
+def use_kernels(kind: str) -> None:
+    """Choose "fused" (numba, where it is installed) or "numpy" for the float32 evaluator."""
+    global _choice
+    if kind not in KERNELS:
+        raise ValueError(f"fixedgl: kernels must be one of {KERNELS}, got {kind!r}")
+    _choice = kind
+
+
+def kernels_in_use() -> str:
+    """"fused" or "numpy": what a large float32 batch runs on now."""
+    return "fused" if fused_available() else "numpy"
+
+
+def fused_available() -> bool:
+    global _numba_present
+    if _choice != "fused":
+        return False
+    if _numba_present is None:
+        _numba_present = importlib.util.find_spec("numba") is not None
+    return _numba_present
