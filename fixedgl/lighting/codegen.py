@@ -16,7 +16,7 @@ by the float64 reference.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from fixedgl.lighting.key import LightingKey, LightKey
 from fixedgl.lighting.result import CONTRIBUTION_LIMIT
@@ -79,11 +79,21 @@ class KernelSource:
 
     def __init__(self, sums: list[str]) -> None:
         self.uniforms: list[tuple[str, str]] = []
-        self.passes: list[list[str]] = []
+        # (group index or None, lines): a light group's pass runs once per light of its kind
+        self.passes: list[tuple[int | None, list[str]]] = []
+        self.group_uniforms: list[list[tuple[str, str]]] = []
         self.sums = set(sums)
         self.rows: dict[str, int] = {}  # scratch rows, by name
 
     def uniform(self, name: str, kind: str = "value") -> str:
+        """The local holding state value ``name``. Names starting ``lt_`` (in a light kind's
+        pass) are values of the light the pass is running for, loaded per light."""
+        group = self.passes[-1][0] if self.passes else None
+        if group is not None and name.startswith("lt_"):
+            names = self.group_uniforms[group]
+            if (name, kind) not in names:
+                names.append((name, kind))
+            return f"g{group}_{name}"
         if (name, kind) not in self.uniforms:
             self.uniforms.append((name, kind))
         return f"u_{name}"
@@ -91,11 +101,13 @@ class KernelSource:
     def vector_uniform(self, name: str, kind: str = "value") -> Vector:
         return tuple(self.uniform(f"{name}_{c}", kind) for c in "xyz")  # type: ignore[return-value]
 
-    def begin_pass(self) -> None:
-        self.passes.append([])
+    def begin_pass(self, group: int | None = None) -> None:
+        if group is not None:
+            self.group_uniforms.append([])
+        self.passes.append((group, []))
 
     def line(self, text: str) -> None:
-        self.passes[-1].append(text)
+        self.passes[-1][1].append(text)
 
     def flag(self, condition: str) -> None:
         self.line(f"bad |= {condition}")
@@ -146,11 +158,18 @@ NORMAL = ("nx", "ny", "nz")
 TO_EYE = ("ex", "ey", "ez")
 
 
-def generate(key: KernelKey) -> tuple[str, list[tuple[str, str]]]:
-    """The kernel source of ``key`` and the state values it reads, as (name, kind), in order."""
+def generate(key: KernelKey) -> tuple[str, list[tuple[str, str]], list[list[tuple[str, str]]]]:
+    """The kernel source of ``key``, the state values it reads, as (name, kind), in order, and for
+    each light kind (:func:`light_kinds`) the values it reads per light.
+
+    The values start with, per light kind, its light count and the offset of its lights'
+    values in ``u``; each light's values follow in the order given."""
     lk = key.lighting
     sums = _sums(key)
     src = KernelSource(sums)
+    for group in range(len(light_kinds(lk))):
+        src.uniform(f"group{group}_count", "wide")
+        src.uniform(f"group{group}_offset", "wide")
     src.begin_pass()  # the vertex pass
     src.line("bad = False")
     if key.needs_position:
@@ -168,21 +187,33 @@ def generate(key: KernelKey) -> tuple[str, list[tuple[str, str]]]:
     for name in sums:
         src.line(f"{src.sum(name)} = ZERO")
     src.line("flags[i] = bad")
-    for j, light in enumerate(lk.lights):
-        src.begin_pass()
+    for group, light in enumerate(light_kinds(key.lighting)):
+        src.begin_pass(group)  # once per light of this kind, its values loaded first
         src.line("bad = False")
         position = None
         if not light.directional:
             position = (src.load("eye_high", POSITION_HIGH), src.load("eye_low", POSITION_LOW))
         normal = src.load("normal", NORMAL)
         to_eye = src.load("to_eye", TO_EYE) if lk.local_viewer and light.specular else None
-        _emit_light(src, key, f"l{j}", light, position, normal, to_eye)
+        _emit_light(src, key, "lt", light, position, normal, to_eye)
         src.line("flags[i] |= bad")
     src.begin_pass()  # the output pass
     for k, face in enumerate(key.faces):
         _emit_face_output(src, key, face, k)
     src.line("flagged += flags[i]")
-    return _assemble(key, src), src.uniforms
+    return _assemble(key, src), src.uniforms, src.group_uniforms
+
+
+def light_kinds(key: LightingKey) -> list[LightKey]:
+    """The distinct kinds of light in ``key`` (a LightKey with index 0), in first-seen order.
+    The kernel has one pass per kind, run for each light of it: its source does not depend on
+    how many lights there are, so one compiled kernel serves one light or eight."""
+    kinds: list[LightKey] = []
+    for light in key.lights:
+        kind = replace(light, index=0)
+        if kind not in kinds:
+            kinds.append(kind)
+    return kinds
 
 
 def _sums(key: KernelKey) -> list[str]:
@@ -255,7 +286,10 @@ def _emit_light(src: KernelSource, key: KernelKey, p: str, light: LightKey,
         src.line(f"{p}_cos = -{src.dot(vp, direction)}")
         src.flag(f"abs({p}_cos - {cutoff}) < MARGIN")
         # Computed everywhere, then selected: a power under a condition stays a branch.
-        src.line(f"{p}_spot = power(max({p}_cos, ZERO), {exponent})")
+        # cos^e with a large e magnifies every rounding of cos near 1: the power takes
+        # cos - 1 = -|VP + s|^2 / 2 as well (VP and s are unit vectors), exact to float32.
+        offset = _half_squared_distance(src, f"{p}_sd", vp, direction, "+")
+        src.line(f"{p}_spot = power_near_one(max({p}_cos, ZERO), -{offset}, {exponent}, k)")
         src.line(f"{p}_spot = {p}_spot if {p}_cos >= {cutoff} else ZERO")
         weights.append(f"{p}_spot")
     weight = None
@@ -294,21 +328,37 @@ def _emit_specular(src: KernelSource, key: KernelKey, p: str, light: LightKey, v
     src.flag(f"abs({p}_ndl) < MARGIN")
     src.line(f"{p}_ndh = {src.dot(normal, h)}")
     shininess = {face: src.uniform(f"{face}_shininess") for face in key.faces}
+    unit = key.normal_mode == "normalize"
+    # With unit n and h, n . h - 1 = -|n - h|^2 / 2 (for the back face, -n: |n + h|^2 / 2),
+    # exact to float32 where the power is steepest.
+    offsets = [_half_squared_distance(src, f"{p}_hd{face}", normal, h, sign)
+               for face, sign in zip(key.faces, "-+")] if unit else []
     if len(key.faces) == 2:  # one face at most is lit: one power serves both
         src.line(f"{p}_lit = {p}_ndl > ZERO")
         src.line(f"{p}_base = {p}_ndh if {p}_lit else -{p}_ndh")
         exponent = f"({shininess['f']} if {p}_lit else {shininess['b']})"
+        offset = f"-({offsets[0]} if {p}_lit else {offsets[1]})" if unit else None
     else:
         src.line(f"{p}_base = {p}_ndh")
         exponent = shininess["f"]
-    base = f"max({p}_base, ZERO)" if key.normal_mode == "normalize" else f"min(max({p}_base, ZERO), LIMIT)"
-    src.line(f"{p}_pow = power({base}, {exponent})")
+        offset = f"-{offsets[0]}" if unit else None
+    if unit:
+        src.line(f"{p}_pow = power_near_one(max({p}_base, ZERO), {offset}, {exponent}, k)")
+    else:
+        src.line(f"{p}_pow = power(min(max({p}_base, ZERO), LIMIT), {exponent}, k)")
     if weight:
         src.line(f"{p}_pow = min({p}_pow * {weight}, LIMIT)")
     for face, gate in zip(key.faces, (f"{p}_ndl > ZERO", f"{p}_ndl < ZERO")):
         src.line(f"{p}_s{face} = {p}_pow if {gate} else ZERO")
         for c in RGB:
             src.line(f"{src.sum(f'spec{face}_{c}')} += {p}_s{face} * {src.uniform(f'{p}_spec_{c}')}")
+
+
+def _half_squared_distance(src: KernelSource, name: str, a: Vector, b: Vector, sign: str) -> str:
+    """Emit ``|a - b|^2 / 2`` (``sign`` "-") or ``|a + b|^2 / 2`` ("+") as ``name``."""
+    src.line("; ".join(f"{name}_{c} = {x} {sign} {y}" for c, x, y in zip("xyz", a, b)))
+    src.line(f"{name} = HALF * {src.dot(*(tuple(f'{name}_{c}' for c in 'xyz'),) * 2)}")
+    return name
 
 
 def _material_term(src: KernelSource, key: KernelKey, face: str, term: str, channel: int) -> str:
@@ -353,10 +403,11 @@ HEADER = '''"""Generated by fixedgl.lighting.codegen for {key!r}; do not edit.""
 import numpy as np
 from numba import njit
 
-from fixedgl.lighting.simd_math import power
+from fixedgl.lighting.simd_math import power, power_constants, power_near_one, prefer_wide_vectors
 
 ZERO = np.float32(0.0)
 ONE = np.float32(1.0)
+HALF = np.float32(0.5)
 LIMIT = np.float32({limit!r})
 MARGIN = np.float32({margin!r})
 TINY_SQUARED = np.float32({tiny!r})
@@ -371,7 +422,7 @@ def clamp(value):
 
 
 @njit(nogil=True, cache=True, error_model="numpy", fastmath={{"contract"}})
-def kernel(all_pos, all_nrm, all_col, u, out, all_flags):
+def kernel(all_pos, all_nrm, all_col, u, constants, out, all_flags):
 '''
 
 
@@ -383,7 +434,8 @@ def _assemble(key: KernelKey, src: KernelSource) -> str:
     width = key.position_width
     lines = [f"u_{name} = u[{slot}]" if kind == "wide" else f"u_{name} = np.float32(u[{slot}])"
              for slot, (name, kind) in enumerate(src.uniforms)]
-    lines += [f"scratch = np.empty({max(1, len(src.rows)) * ROW_STRIDE}, np.float32)",
+    lines += ["prefer_wide_vectors()", "k = power_constants(constants)",
+              f"scratch = np.empty({max(1, len(src.rows)) * ROW_STRIDE}, np.float32)",
               "count = all_flags.shape[0]",
               "flagged = 0",
               f"for start in range(0, count, {BLOCK}):",
@@ -393,7 +445,15 @@ def _assemble(key: KernelKey, src: KernelSource) -> str:
               "    col = all_col" if key.one_color else "    col = all_col[4 * start:4 * stop]",
               "    flags = all_flags[start:stop]"]
     lines += [f"    out{n} = out[{n}][4 * start:4 * stop]" for n in range(len(key.outputs))]
-    for body in src.passes:
-        lines += ["    for i in range(stop - start):"] + [f"        {line}" for line in body]
+    for group, body in src.passes:
+        indent = "    "
+        if group is not None:
+            names = src.group_uniforms[group]
+            lines += [f"    for light in range(int(u_group{group}_count)):",
+                      f"        at = int(u_group{group}_offset) + {len(names)} * light"]
+            lines += [f"        g{group}_{name} = np.float32(u[at + {slot}])"
+                      for slot, (name, _) in enumerate(names)]
+            indent = "        "
+        lines += [f"{indent}for i in range(stop - start):"] + [f"{indent}    {line}" for line in body]
     lines.append("return flagged")
     return head + "".join(f"    {line}\n" for line in lines)

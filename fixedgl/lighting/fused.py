@@ -29,18 +29,19 @@ import threading
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
-from fixedgl.lighting.codegen import POSITION_LIMIT, RGB, VALUE_LIMIT, KernelKey, generate
+from fixedgl.lighting.codegen import POSITION_LIMIT, RGB, VALUE_LIMIT, KernelKey, generate, light_kinds
 from fixedgl.lighting.eye_space import normal_matrix, rescale_factor, safe_normalize
 from fixedgl.lighting.geometry import EYE_AT_INFINITY, cutoff_cosine
 from fixedgl.lighting.kernels import FUSED_MIN_VERTICES
-from fixedgl.lighting.key import LightingKey
+from fixedgl.lighting.key import LightingKey, LightKey
 from fixedgl.lighting.result import Lit
-from fixedgl.state import LightingState, MaterialState
+from fixedgl.lighting.simd_math import POWER_CONSTANTS
+from fixedgl.state import LightingState, LightState, MaterialState
 
 # Each thread takes at least this many vertices (the kernels release the GIL).
 MIN_VERTICES_PER_THREAD = 32768
@@ -79,18 +80,16 @@ def _scaled_orthogonal(matrix: np.ndarray) -> float | None:
     return float(np.sqrt(c2))
 
 
-def state_values(key: KernelKey, lighting: LightingState, materials: tuple[MaterialState, MaterialState],
-                 modelview: np.ndarray, light_space: np.ndarray | None) -> dict[str, float]:
-    """Every value a kernel of ``key`` may read, by the names :func:`generate` uses.
+def _vector(values: dict[str, float], name: str, vector) -> None:
+    for c, value in zip("xyz", vector):
+        values[f"{name}_{c}"] = float(value)
 
-    ``light_space`` (3x3) takes eye-space light directions to the space the normals are lit in
-    (object space), or is None for eye space."""
+
+def state_values(lighting: LightingState, materials: tuple[MaterialState, MaterialState],
+                 modelview: np.ndarray) -> dict[str, float]:
+    """The values a kernel may read outside its light passes, by the names of
+    :mod:`fixedgl.lighting.codegen`."""
     values: dict[str, float] = {}
-
-    def put(name: str, vector) -> None:
-        for c, value in zip("xyz", vector):
-            values[f"{name}_{c}"] = float(value)
-
     for r in range(4):
         for c in range(4):
             values[f"mv{r}{c}"] = float(modelview[r, c])
@@ -108,32 +107,61 @@ def state_values(key: KernelKey, lighting: LightingState, materials: tuple[Mater
         values[f"{face}_shininess"] = material.shininess
         for c, e, a, scene in zip(RGB, material.emission, material.ambient, lighting.model.ambient):
             values[f"{face}_base_{c}"] = e + a * scene
-    for j, light_key in enumerate(key.lighting.lights):
-        light = lighting.lights[light_key.index]
-        p = f"l{j}"
-        position = np.asarray(light.position, dtype=np.float64)
-        if light_key.directional:
-            direction = safe_normalize(position[:3])
-            half = safe_normalize(direction + EYE_AT_INFINITY)
-            if light_space is not None:
-                direction, half = light_space @ direction, light_space @ half
-            put(f"{p}_dir", direction)
-            put(f"{p}_half", half)
-        else:
-            point = position[:3] / position[3]
-            high = point.astype(np.float32)
-            put(f"{p}_pos_high", high)
-            put(f"{p}_pos_low", (point - high).astype(np.float32))
-        for n, value in enumerate(light.attenuation):
-            values[f"{p}_k{n}"] = value
-        put(f"{p}_spot", safe_normalize(np.asarray(light.spot_direction, dtype=np.float64)))
-        if light_key.spot:
-            values[f"{p}_cutoff"] = cutoff_cosine(light.spot_cutoff)
-        values[f"{p}_exponent"] = light.spot_exponent
-        for term, short in (("ambient", "amb"), ("diffuse", "dif"), ("specular", "spec")):
-            for c, value in zip(RGB, getattr(light, term)):
-                values[f"{p}_{short}_{c}"] = value
     return values
+
+
+def light_values(light_key: LightKey, light: LightState, light_space: np.ndarray | None) -> dict[str, float]:
+    """The values a light pass reads for one light (names prefixed ``lt_``).
+
+    ``light_space`` (3x3) takes eye-space light directions to the space the normals are lit in
+    (object space), or is None for eye space."""
+    values: dict[str, float] = {}
+    position = np.asarray(light.position, dtype=np.float64)
+    if light_key.directional:
+        direction = safe_normalize(position[:3])
+        half = safe_normalize(direction + EYE_AT_INFINITY)
+        if light_space is not None:
+            direction, half = light_space @ direction, light_space @ half
+        _vector(values, "lt_dir", direction)
+        _vector(values, "lt_half", half)
+    else:
+        point = position[:3] / position[3]
+        high = point.astype(np.float32)
+        _vector(values, "lt_pos_high", high)
+        _vector(values, "lt_pos_low", (point - high).astype(np.float32))
+    for n, value in enumerate(light.attenuation):
+        values[f"lt_k{n}"] = value
+    _vector(values, "lt_spot", safe_normalize(np.asarray(light.spot_direction, dtype=np.float64)))
+    if light_key.spot:
+        values["lt_cutoff"] = cutoff_cosine(light.spot_cutoff)
+    values["lt_exponent"] = light.spot_exponent
+    for term, short in (("ambient", "amb"), ("diffuse", "dif"), ("specular", "spec")):
+        for c, value in zip(RGB, getattr(light, term)):
+            values[f"lt_{short}_{c}"] = value
+    return values
+
+
+def pack_uniforms(kernel: CompiledKernel, key: LightingKey, lighting: LightingState,
+                  materials: tuple[MaterialState, MaterialState], modelview: np.ndarray,
+                  light_space: np.ndarray | None) -> np.ndarray | None:
+    """The ``u`` array of ``kernel``: its state values, then each light kind's lights' values
+    (None if a value is out of the kernel's range: the numpy plan then lights the batch)."""
+    values = state_values(lighting, materials, modelview)
+    rows: list[float] = []
+    offset = len(kernel.uniforms)
+    for group, kind in enumerate(light_kinds(key)):
+        names = kernel.group_uniforms[group]
+        members = [light for light in key.lights if replace(light, index=0) == kind]
+        values[f"group{group}_count"] = len(members)
+        values[f"group{group}_offset"] = offset + len(rows)
+        for member in members:
+            per_light = light_values(member, lighting.lights[member.index], light_space)
+            if not _in_range(per_light, names):
+                return None
+            rows += [per_light[name] for name, _ in names]
+    if not _in_range(values, kernel.uniforms):
+        return None
+    return np.array([values[name] for name, _ in kernel.uniforms] + rows, dtype=np.float64)
 
 
 def light_space_for(key: LightingKey, normal_mode: str, modelview: np.ndarray) -> np.ndarray | None:
@@ -177,6 +205,7 @@ def cache_directory() -> Path:
 class CompiledKernel:
     function: Callable
     uniforms: list[tuple[str, str]]  # (name, kind) in the kernel's order
+    group_uniforms: list[list[tuple[str, str]]]  # per light kind, each light's values
     warm: bool = False
 
 
@@ -197,28 +226,41 @@ def _writable(directory: Path) -> Path:
         return fallback
 
 
+_BY_SOURCE: dict[str, CompiledKernel] = {}
+
+
 def kernel_for(key: KernelKey) -> CompiledKernel:
-    """The compiled kernel of ``key``: from this process, from the disk cache, or generated."""
+    """The compiled kernel of ``key``: from this process, from the disk cache, or generated.
+    Keys that differ only in how many lights of each kind there are share one kernel."""
     kernel = _KERNELS.get(key)
     if kernel is not None:
         return kernel
     with _LOCK:
         if key in _KERNELS:
             return _KERNELS[key]
-        source, uniforms = generate(key)
+        source, uniforms, group_uniforms = generate(key)
         name = "fixedgl_kernel_" + hashlib.sha256(
             (_generator_version() + source).encode()).hexdigest()[:24]
-        path = _writable(cache_directory()) / f"{name}.py"
-        if not path.exists():
-            temporary = path.with_suffix(f".{os.getpid()}.tmp")
-            temporary.write_text(source)
-            temporary.replace(path)
-        spec = importlib.util.spec_from_file_location(name, path)
-        module = importlib.util.module_from_spec(spec)  # type: ignore[arg-type]
-        sys.modules[name] = module
-        spec.loader.exec_module(module)  # type: ignore[union-attr]
-        kernel = _KERNELS[key] = CompiledKernel(module.kernel, uniforms)
+        kernel = _BY_SOURCE.get(name)
+        if kernel is None:
+            kernel = _BY_SOURCE[name] = CompiledKernel(_load(name, source), uniforms, group_uniforms)
+        _KERNELS[key] = kernel
         return kernel
+
+
+def _load(name: str, source: str) -> Callable:
+    """Write ``source`` to the cache directory (once) and import it; numba caches its machine
+    code beside it."""
+    path = _writable(cache_directory()) / f"{name}.py"
+    if not path.exists():
+        temporary = path.with_suffix(f".{os.getpid()}.tmp")
+        temporary.write_text(source)
+        temporary.replace(path)
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)  # type: ignore[arg-type]
+    sys.modules[name] = module
+    spec.loader.exec_module(module)  # type: ignore[union-attr]
+    return module.kernel
 
 
 def _warm(kernel: CompiledKernel, key: KernelKey, args: tuple) -> None:
@@ -265,8 +307,8 @@ def _rows(args: tuple, start: int, stop: int, one_normal: bool, one_color: bool)
     pos, nrm, col, uniforms, outs, flags = args
     part = slice(start, stop)
     return (pos[part].ravel(), (nrm if one_normal else nrm[part]).ravel(),
-            (col if one_color else col[part]).ravel(), uniforms, tuple(o[part].ravel() for o in outs),
-            flags[part])
+            (col if one_color else col[part]).ravel(), uniforms, POWER_CONSTANTS,
+            tuple(o[part].ravel() for o in outs), flags[part])
 
 
 def _run(kernel: CompiledKernel, key: KernelKey, count: int, args: tuple) -> int:
@@ -318,10 +360,9 @@ def light_fused(key: LightingKey, lighting: LightingState, materials: tuple[Mate
     kernel_key = KernelKey(key, normal_mode, eye_input, pos.shape[1], light_space is not None,
                            one_normal, one_color)
     kernel = kernel_for(kernel_key)
-    values = state_values(kernel_key, lighting, materials, modelview, light_space)
-    if not _in_range(values, kernel.uniforms):
+    uniforms = pack_uniforms(kernel, key, lighting, materials, modelview, light_space)
+    if uniforms is None:
         return None
-    uniforms = np.array([values[name] for name, _ in kernel.uniforms], dtype=np.float64)
     outputs = kernel_key.outputs
     out = tuple(np.empty((count, 4), dtype=np.float32) for _ in outputs)
     flags = np.empty(count, dtype=np.bool_)

@@ -71,54 +71,89 @@ def scale_by_power_of_two(typingctx, p, k):
     return types.float32(types.float32, types.float32), codegen
 
 
+# The constants of the polynomials, as one array the kernels read at run time (see
+# ``power_constants``): as compile-time constants, LLVM rematerializes every one of them from
+# the constant pool in every iteration of a large vectorized loop (two instructions each).
+_LOG_POLYNOMIAL = (7.0376836292e-2, -1.1514610310e-1, 1.1676998740e-1, -1.2420140846e-1,
+                   1.4249322787e-1, -1.6668057665e-1, 2.0000714765e-1, -2.4999993993e-1,
+                   3.3333331174e-1)  # Cephes logf: ln(1 + f) = f - f^2/2 + f^3 P(f)
+_EXP2_POLYNOMIAL = (1.535336188319500e-4, 1.339887440266574e-3, 9.618437357674640e-3,
+                    5.550332471162809e-2, 2.402264791363012e-1, 6.931472028550421e-1, 1.0)  # exp2f
+POWER_CONSTANTS = np.array(_LOG_POLYNOMIAL + _EXP2_POLYNOMIAL
+                           + (SQRT_HALF, LOG2_E, LOG2_LIMIT, FLUSH_LOG2, SMALLEST_NORMAL, 0.5, 1.0),
+                           dtype=np.float32)
+
+
+@njit(inline="always", error_model="numpy")
+def power_constants(array):
+    """The tuple ``power`` takes, from ``POWER_CONSTANTS`` passed in as an array."""
+    return (array[0], array[1], array[2], array[3], array[4], array[5], array[6], array[7], array[8],
+            array[9], array[10], array[11], array[12], array[13], array[14], array[15],
+            array[16], array[17], array[18], array[19], array[20], array[21], array[22])
+
+
 @njit(inline="always", fastmath={"contract"}, error_model="numpy")
-def log2_positive(x):
-    """log2 of a float32 ``x > 0`` (denormals included); the caller handles 0."""
-    small = x < SMALLEST_NORMAL
-    x = x * F32(16777216.0) if small else x  # 2^24 lifts a denormal into the normal range
+def log2_normal(x, offset, k):
+    """log2 of a normal float32 ``x > 0``; ``k`` from ``power_constants``.
+
+    ``offset`` is ``x - 1`` known more accurately than ``x`` itself (or just ``x - 1``): in
+    [sqrt(1/2), sqrt(2)) the logarithm is a polynomial in it, so ``x^s`` near 1, where a large
+    ``s`` multiplies every rounding of ``x``, is as accurate as the offset."""
     exponent, m = split_exponent(x)
-    exponent = exponent - F32(24) if small else exponent
-    if m < SQRT_HALF:
-        exponent -= F32(1)
-        f = m + m - F32(1)
-    else:
-        f = m - F32(1)
+    low = m < k[16]  # below sqrt(1/2): take m in [sqrt(1/2), sqrt(2)) instead
+    exponent = exponent - k[22] if low else exponent
+    f = (m + m if low else m) - k[22]
+    near_one = exponent == F32(0)
+    f = offset if near_one else f
     z = f * f
-    p = F32(7.0376836292e-2)
-    p = p * f - F32(1.1514610310e-1)
-    p = p * f + F32(1.1676998740e-1)
-    p = p * f - F32(1.2420140846e-1)
-    p = p * f + F32(1.4249322787e-1)
-    p = p * f - F32(1.6668057665e-1)
-    p = p * f + F32(2.0000714765e-1)
-    p = p * f - F32(2.4999993993e-1)
-    p = p * f + F32(3.3333331174e-1)
-    natural = f + (p * f * z - F32(0.5) * z)  # ln(m), relative error ~1 ulp
-    return exponent + natural * LOG2_E
+    p = ((((((((k[0] * f + k[1]) * f + k[2]) * f + k[3]) * f + k[4]) * f + k[5]) * f + k[6]) * f
+          + k[7]) * f + k[8])
+    natural = f + (p * f * z - k[21] * z)  # ln(1 + f), relative error ~1 ulp
+    return exponent + natural * k[17]
 
 
 @njit(inline="always", fastmath={"contract"}, error_model="numpy")
-def exp2_capped(t):
+def exp2_capped(t, k):
     """2^t for float32 ``t``, capped at ``CONTRIBUTION_LIMIT``; 0 below 2^-50."""
-    capped = min(t, LOG2_LIMIT)
-    clamped = max(capped, FLUSH_LOG2)
-    whole = np.floor(clamped + F32(0.5))
+    capped = min(t, k[18])
+    clamped = max(capped, k[19])
+    whole = np.floor(clamped + k[21])
     f = clamped - whole  # in [-0.5, 0.5]
-    p = F32(1.535336188319500e-4)
-    p = p * f + F32(1.339887440266574e-3)
-    p = p * f + F32(9.618437357674640e-3)
-    p = p * f + F32(5.550332471162809e-2)
-    p = p * f + F32(2.402264791363012e-1)
-    p = p * f + F32(6.931472028550421e-1)
-    p = p * f + F32(1.0)
-    return scale_by_power_of_two(p, whole) if capped > FLUSH_LOG2 else F32(0.0)
+    p = (((((k[9] * f + k[10]) * f + k[11]) * f + k[12]) * f + k[13]) * f + k[14]) * f + k[15]
+    return scale_by_power_of_two(p, whole) if capped > k[19] else F32(0.0)
 
 
 @njit(inline="always", fastmath={"contract"}, error_model="numpy")
-def power(base, exponent):
+def power(base, exponent, k):
     """``base ** exponent`` for float32 ``base >= 0`` and a finite ``exponent >= 0``, capped at
-    ``CONTRIBUTION_LIMIT`` and flushed to 0 below 2^-50; ``0 ** 0 = 1`` as the GL equation
-    needs."""
+    ``CONTRIBUTION_LIMIT`` and flushed to 0 below 2^-50 (1e-15); ``0 ** 0 = 1`` as the GL equation
+    needs. ``k`` is ``power_constants(POWER_CONSTANTS)``, read once before the loop.
+
+    A denormal base (below 1.2e-38) is taken as the smallest normal float: its power is below
+    2^-50 for every exponent above 0.4, and so is flushed either way."""
+    return power_near_one(base, base - k[22], exponent, k)
+
+
+@njit(inline="always", fastmath={"contract"}, error_model="numpy")
+def power_near_one(base, offset, exponent, k):
+    """``power`` given also ``offset = base - 1`` to more accuracy than ``base`` has (a cosine
+    near 1 from ``1 - |a - b|^2 / 2``, say)."""
     if base > F32(0):
-        return exp2_capped(exponent * log2_positive(base))
+        return exp2_capped(exponent * log2_normal(max(base, k[20]), offset, k), k)
     return F32(1.0) if exponent == F32(0) else F32(0.0)
+
+
+@intrinsic
+def prefer_wide_vectors(typingctx):
+    """Let LLVM vectorize the calling function at the machine's full vector width.
+
+    LLVM's x86 tuning prefers 256-bit vectors on AVX-512 machines (clang's
+    ``-mprefer-vector-width``); these kernels are arithmetic-bound and run about 1.5x faster at
+    512 bits. The function attribute says so for the one function that calls this (llvmlite
+    lists no string attributes, hence ``set.add``); elsewhere it changes nothing."""
+
+    def codegen(context, builder, signature, args):
+        set.add(builder.function.attributes, '"prefer-vector-width"="512"')
+        return context.get_dummy_value()
+
+    return types.none(), codegen
