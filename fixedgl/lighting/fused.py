@@ -315,7 +315,9 @@ def _run(kernel: CompiledKernel, key: KernelKey, count: int, args: tuple) -> int
     threads = min(thread_count(), count // MIN_VERTICES_PER_THREAD)
     if threads <= 1:
         return kernel.function(*_rows(args, 0, count, key.one_normal, key.one_color))
-    bounds = np.linspace(0, count, threads + 1).astype(int)
+    # A few chunks per thread: a core slowed by a neighbour takes fewer of them.
+    chunks = min(threads * 4, count // MIN_VERTICES_PER_THREAD)
+    bounds = np.linspace(0, count, chunks + 1).astype(int)
     jobs = [_pool().submit(kernel.function, *_rows(args, int(a), int(b), key.one_normal, key.one_color))
             for a, b in zip(bounds[:-1], bounds[1:])]
     return sum(job.result() for job in jobs)
@@ -364,8 +366,8 @@ def light_fused(key: LightingKey, lighting: LightingState, materials: tuple[Mate
     if uniforms is None:
         return None
     outputs = kernel_key.outputs
-    out = tuple(np.empty((count, 4), dtype=np.float32) for _ in outputs)
-    flags = np.empty(count, dtype=np.bool_)
+    out = tuple(_recycled((count, 4), np.float32) for _ in outputs)
+    flags = _recycled((count,), np.bool_)
     args = (pos, nrm, col, uniforms, out, flags)
     if not kernel.warm:
         _warm(kernel, kernel_key, args)
@@ -380,6 +382,31 @@ def light_fused(key: LightingKey, lighting: LightingState, materials: tuple[Mate
 
 
 _BLACK = np.array([0.0, 0.0, 0.0, 1.0], dtype=np.float32)
+_POOL_LOCK = threading.Lock()
+_RECYCLABLE: dict[tuple, list[np.ndarray]] = {}
+_POOL_DEPTH = 4  # arrays kept per shape
+
+
+def _recycled(shape: tuple[int, ...], dtype) -> np.ndarray:
+    """An uninitialized array, reusing one this module handed out before and nobody holds now.
+
+    Fresh large arrays cost a page fault per page on first write (about 0.5 ms per 16 MB, as
+    much as lighting a million vertices with one light); a frame loop lighting the same batch
+    sizes reuses the same memory instead. An array still referenced (a Lit kept, a view of it)
+    is never reused."""
+    key = (shape, np.dtype(dtype).str)
+    with _POOL_LOCK:
+        arrays = _RECYCLABLE.setdefault(key, [])
+        for array in arrays:
+            if sys.getrefcount(array) <= 3:  # the list, the loop variable, the argument
+                arrays.remove(array)
+                arrays.append(array)  # most recently used last
+                return array
+        array = np.empty(shape, dtype=dtype)
+        arrays.append(array)
+        if len(arrays) > _POOL_DEPTH:
+            arrays.pop(0)
+        return array
 
 
 def _lit(out: tuple[np.ndarray, ...], outputs: tuple[str, ...], count: int) -> Lit:
