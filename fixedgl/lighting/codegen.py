@@ -46,6 +46,7 @@ class KernelKey:
     object_space: bool  # every light directional, infinite viewer: lit in object space
     one_normal: bool  # one normal for every vertex
     one_color: bool
+    identity_modelview: bool = False  # no position or normal transform
 
     @property
     def needs_position(self) -> bool:
@@ -232,7 +233,7 @@ def _emit_position(src: KernelSource, key: KernelKey) -> Vector:
     w = f"np.float64(pos[{width} * i + 3])" if width == 4 else "1.0"
     src.line(f"x = np.float64(pos[{width} * i]); y = np.float64(pos[{width} * i + 1]); "
              f"z = np.float64(pos[{width} * i + 2]); w = {w}")
-    if key.eye_input:
+    if key.eye_input or key.identity_modelview:
         src.line("px = x; py = y; pz = z; pw = w")
     else:
         for r, name in enumerate(("px", "py", "pz", "pw")):
@@ -246,7 +247,7 @@ def _emit_position(src: KernelSource, key: KernelKey) -> Vector:
 def _emit_normal(src: KernelSource, key: KernelKey) -> Vector:
     row = "0" if key.one_normal else "3 * i"
     src.line(f"a = np.float32(nrm[{row}]); b = np.float32(nrm[{row} + 1]); c = np.float32(nrm[{row} + 2])")
-    if key.object_space:  # the lights were carried into object space instead
+    if key.object_space or key.identity_modelview:  # lights carried to object space, or it is eye space
         src.line("nx = a; ny = b; nz = c")
     else:
         for r, name in enumerate(("nx", "ny", "nz")):
@@ -257,7 +258,7 @@ def _emit_normal(src: KernelSource, key: KernelKey) -> Vector:
     if key.normal_mode == "normalize":
         src.line("n_inv = ONE / np.sqrt(n2) if n2 > ZERO else ZERO")
         src.line("nx *= n_inv; ny *= n_inv; nz *= n_inv")
-    elif key.normal_mode == "rescale" and not key.object_space:
+    elif key.normal_mode == "rescale" and not (key.object_space or key.identity_modelview):
         s = src.uniform("rescale")
         src.line(f"nx *= {s}; ny *= {s}; nz *= {s}")
     return "nx", "ny", "nz"

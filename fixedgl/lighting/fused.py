@@ -56,6 +56,7 @@ class KernelStats:
     compile_seconds: float = 0.0
     load_seconds: float = 0.0
     calls: int = 0
+    hits: int = 0  # kernels found compiled in this process
     flagged_vertices: int = 0  # relit by the float64 reference
     per_key_seconds: dict[str, float] = field(default_factory=dict)
 
@@ -234,6 +235,7 @@ def kernel_for(key: KernelKey) -> CompiledKernel:
     Keys that differ only in how many lights of each kind there are share one kernel."""
     kernel = _KERNELS.get(key)
     if kernel is not None:
+        KERNEL_STATS.hits += 1
         return kernel
     with _LOCK:
         if key in _KERNELS:
@@ -360,7 +362,7 @@ def light_fused(key: LightingKey, lighting: LightingState, materials: tuple[Mate
     tracked = bool(key.tracked_front or key.tracked_back)
     col, one_color = _input(colors) if tracked and colors is not None else (np.zeros((1, 4)), True)
     kernel_key = KernelKey(key, normal_mode, eye_input, pos.shape[1], light_space is not None,
-                           one_normal, one_color)
+                           one_normal, one_color, bool(np.array_equal(modelview, _IDENTITY)))
     kernel = kernel_for(kernel_key)
     uniforms = pack_uniforms(kernel, key, lighting, materials, modelview, light_space)
     if uniforms is None:
@@ -382,6 +384,7 @@ def light_fused(key: LightingKey, lighting: LightingState, materials: tuple[Mate
 
 
 _BLACK = np.array([0.0, 0.0, 0.0, 1.0], dtype=np.float32)
+_IDENTITY = np.eye(4)
 _POOL_LOCK = threading.Lock()
 _RECYCLABLE: dict[tuple, list[np.ndarray]] = {}
 _POOL_DEPTH = 4  # arrays kept per shape
