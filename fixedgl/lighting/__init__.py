@@ -1,8 +1,11 @@
-"""Per-vertex lighting: the float64 reference evaluator and the fast float32 one.
+"""Per-vertex lighting: the float64 reference evaluator and the fast float32 ones.
 
-:func:`light_arrays` is the front door (``fixedgl.light``): it validates the arrays, takes the
-vertices and normals to eye space in float64, resolves the material per face (color material),
-and hands the rest to the evaluator the precision names.
+:func:`light_arrays` is the front door (``fixedgl.light``), :func:`light_eye_space` the
+pipeline's. float32 batches of 4096 vertices or more run the fused kernel of their state
+(:mod:`fixedgl.lighting.fused`, docs/kernels.md), which takes object-space arrays as they are;
+otherwise the vertices and normals go to eye space in float64, the material is resolved per face
+(color material) and the numpy plan of the state's key (:mod:`fixedgl.lighting.fast`) or the
+reference lights them.
 """
 
 from __future__ import annotations
