@@ -230,3 +230,22 @@ def test_kernels_are_cached_on_disk(tmp_path) -> None:
     assert first["compiled"] == 1 and first["loaded"] == 0
     assert second["compiled"] == 0 and second["loaded"] == 1
     assert list(tmp_path.glob("fixedgl_kernel_*.py"))
+
+
+NO_NUMBA_SCRIPT = """
+import sys
+sys.modules["numba"] = None  # as if numba were not installed
+import fixedgl, fixedgl.GL as gl
+from fixedgl.bench.scenes import SCENES, geometry
+from fixedgl.lighting.kernels import kernels_in_use
+SCENES["c: 8 attenuated spots, local viewer, two-sided"](gl)
+lit = fixedgl.light(*geometry(5000))
+print(kernels_in_use(), float(lit.primary.max()))
+"""
+
+
+def test_without_numba_the_numpy_plans_light_everything() -> None:
+    done = subprocess.run([sys.executable, "-c", NO_NUMBA_SCRIPT], capture_output=True, text=True,
+                          timeout=300, check=True)
+    kind, brightest = done.stdout.split()
+    assert kind == "numpy" and 0 < float(brightest) <= 1

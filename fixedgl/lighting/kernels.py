@@ -9,7 +9,7 @@ within float32 rounding; only the cost differs. numba is imported on first use, 
 
 from __future__ import annotations
 
-import importlib.util
+import importlib
 import os
 
 KERNELS = ("fused", "numpy")
@@ -35,9 +35,15 @@ def kernels_in_use() -> str:
 
 
 def fused_available() -> bool:
+    """Whether large float32 batches run the fused kernels: chosen, and numba imports (it is
+    imported here, on the first large batch, not at ``import fixedgl``)."""
     global _numba_present
     if _choice != "fused":
         return False
     if _numba_present is None:
-        _numba_present = importlib.util.find_spec("numba") is not None
+        try:
+            importlib.import_module("numba")
+            _numba_present = True
+        except Exception:  # absent, or installed but broken (a mismatched llvmlite): numpy plans
+            _numba_present = False
     return _numba_present
