@@ -249,3 +249,15 @@ def test_without_numba_the_numpy_plans_light_everything() -> None:
                           timeout=300, check=True)
     kind, brightest = done.stdout.split()
     assert kind == "numpy" and 0 < float(brightest) <= 1
+
+
+def test_results_still_held_are_never_recycled() -> None:
+    SCENES["a: directional diffuse"](gl)
+    vertices, normals = geometry(10_000)
+    kept = [light_fused(vertices, normals) for _ in range(6)]  # more than the pool keeps
+    del kept[2]
+    again = light_fused(vertices * 0.5, -normals)
+    identities = {id(lit.primary) for lit in kept}
+    assert id(again.primary) not in identities
+    first = light_fused(vertices, normals).primary
+    assert all(np.array_equal(lit.primary, first) for lit in kept)

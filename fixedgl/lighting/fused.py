@@ -400,10 +400,9 @@ def _recycled(shape: tuple[int, ...], dtype) -> np.ndarray:
     key = (shape, np.dtype(dtype).str)
     with _POOL_LOCK:
         arrays = _RECYCLABLE.setdefault(key, [])
-        for array in arrays:
+        for position, array in enumerate(arrays):
             if sys.getrefcount(array) <= 3:  # the list, the loop variable, the argument
-                arrays.remove(array)
-                arrays.append(array)  # most recently used last
+                arrays.append(arrays.pop(position))  # most recently used last
                 return array
         array = np.empty(shape, dtype=dtype)
         arrays.append(array)
