@@ -23,10 +23,9 @@ from typing import Any
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path[:0] = [str(ROOT), str(ROOT / "benchmarks")]
+sys.path.insert(0, str(ROOT))
 
-from plot import PALETTE, Series, line_plot  # noqa: E402
-
+from fixedgl.bench.plot import PALETTE, Series, line_plot  # noqa: E402
 from fixedgl.stability.catalogue import CASES, DRIFT_CALLS, FACING_HEIGHTS, facing_case  # noqa: E402
 from fixedgl.stability.equations import clamped, equations, window_area  # noqa: E402
 from fixedgl.stability.growth import Errors, Sweep, fixedgl_errors, markdown_table, scene_error, sweeps  # noqa: E402

@@ -1,16 +1,47 @@
-"""The speed benchmark runs end to end (fixedgl and Mesa side by side); it asserts no timing."""
+"""The speed benchmark runs end to end (fixedgl and Mesa side by side); it asserts no timing.
+
+Small sizes: 8192 vertices (above the fused kernels' 4096-vertex threshold, so the fused rows run
+the fused kernels), 2 rounds, a vertex sweep up to 2e4; with ``--plot`` and ``--markdown``.
+"""
 
 from __future__ import annotations
 
+import math
+import re
 import subprocess
 import sys
+from pathlib import Path
+
+from fixedgl.bench.run import IMPLEMENTATIONS, plot_paths
+from fixedgl.bench.scenes import SCENES
+
+FIXEDGL_FLOAT32 = ("fixedgl float32 fused", "fixedgl float32 fused, 1 thread", "fixedgl float32 numpy plan")
 
 
-def test_bench_command_measures_every_scene_on_both_sides() -> None:
-    done = subprocess.run([sys.executable, "-m", "fixedgl", "bench", "--vertices", "2000", "--repeats", "1"],
+def test_bench_command_measures_every_implementation_on_every_scene(tmp_path: Path) -> None:
+    plot, markdown = tmp_path / "bench.png", tmp_path / "results.md"
+    done = subprocess.run([sys.executable, "-m", "fixedgl", "bench", "--vertices", "8192", "--repeats", "2",
+                           "--softpipe-vertices", "4096", "--feedback-vertices", "2000",
+                           "--sweep-max", "20000",
+                           "--plot", str(plot), "--markdown", str(markdown)],
                           capture_output=True, text=True, timeout=300, check=True)
     lines = done.stdout.splitlines()
-    assert "llvmpipe" in lines[0], done.stdout
-    for scene in ("a: directional diffuse", "b: lecture", "c: 8 attenuated spots"):
-        rows = [line for line in lines if line.startswith(scene)]
-        assert any("fixedgl float32" in r for r in rows) and any("Mesa llvmpipe" in r for r in rows), rows
+    assert any(line.startswith("Mesa llvmpipe: llvmpipe") for line in lines), done.stdout
+    assert any(line.startswith("Mesa softpipe: softpipe") for line in lines), done.stdout
+    assert any(line.startswith("Fused kernels in the warm-up:") for line in lines), done.stdout
+    for scene in SCENES:
+        rows = {impl: line for line in lines if line.startswith(scene)
+                for impl in IMPLEMENTATIONS.values() if f"  {impl}  " in line}
+        assert set(rows) == set(IMPLEMENTATIONS.values()), (scene, done.stdout)
+        for impl, row in rows.items():
+            worst, mean = (float(v) for v in re.split(r"\s{2,}", row.strip())[-3:-1])
+            assert math.isfinite(worst) and math.isfinite(mean) and 0 <= mean <= worst, row
+            if impl in FIXEDGL_FLOAT32:
+                assert worst < 2e-5, row
+            if impl == "fixedgl float64 reference":
+                assert worst == 0, row
+    for path in plot_paths(plot):
+        assert path.stat().st_size > 1000, path
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", path
+    text = markdown.read_text()
+    assert all(impl in text for impl in IMPLEMENTATIONS.values()) and "Light sweep" in text, text

@@ -77,7 +77,8 @@ def _stability(args: argparse.Namespace) -> int:
 def _bench(args: argparse.Namespace) -> int:
     from fixedgl.bench.run import main as bench
 
-    return bench(args.vertices, args.repeats)
+    return bench(args.vertices, args.repeats, args.plot, args.markdown, softpipe_count=args.softpipe_vertices,
+                 feedback_count=args.feedback_vertices, sweep_max=args.sweep_max)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -106,10 +107,24 @@ def main(argv: list[str] | None = None) -> int:
         "stability", help="error growth against world offset, exponent and normal length; the contract "
                           "over the degenerate-case catalogue")
     stability.set_defaults(run=_stability)
-    bench = commands.add_parser("bench", help="fixedgl.light's precisions and Mesa llvmpipe on the three "
-                                              "benchmark scenes, side by side")
-    bench.add_argument("--vertices", type=int, default=1_000_000)
-    bench.add_argument("--repeats", type=int, default=3)
+    bench = commands.add_parser(
+        "bench", help="fixedgl.light (fused, numpy plan, float64) against Mesa llvmpipe and softpipe on the "
+                      "three benchmark scenes, side by side",
+        description="Time fixedgl.light's float32 fused kernels, its float32 numpy plan and its float64 "
+                    "reference against Mesa llvmpipe and softpipe (OSMesa, vertex processing only) on the "
+                    "three scenes, in interleaved rounds; errors against float64. See fixedgl/bench/run.py.")
+    bench.add_argument("--vertices", type=int, default=1_000_000, help="vertices per call (default 1M)")
+    bench.add_argument("--repeats", type=int, default=7, help="rounds; a time is the best round (default 7)")
+    bench.add_argument("--plot", metavar="FILE.png",
+                       help="also run the sweeps and write FILE-time-error.png, FILE-vertices.png, "
+                            "FILE-lights.png")
+    bench.add_argument("--markdown", metavar="FILE.md", help="write the results as Markdown")
+    bench.add_argument("--softpipe-vertices", type=int, default=100_000,
+                       help="vertices softpipe is timed on (default 100k; reported per vertex)")
+    bench.add_argument("--feedback-vertices", type=int, default=20_000,
+                       help="vertices whose Mesa colors are read back for the errors (default 20k)")
+    bench.add_argument("--sweep-max", type=int, default=10_000_000,
+                       help="largest vertex count of the --plot vertex sweep (default 1e7)")
     bench.set_defaults(run=lambda args: _bench(args))
     commands.add_parser("conformance", help="random lighting states through real Mesa and fixedgl: "
                                             "a table per feature (--states N --jobs J --markdown FILE)")

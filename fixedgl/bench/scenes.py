@@ -27,13 +27,15 @@ def lecture(gl: GLModule) -> None:
     gl.glEnable(gl.GL_NORMALIZE)
 
 
-def eight_spots(gl: GLModule) -> None:
-    """(c) eight attenuated spot lights, local viewer, two-sided."""
+def spot_lights(gl: GLModule, enabled: int = 8) -> None:
+    """Scene (c)'s lights, all eight set, the first ``enabled`` of them on: attenuated spots,
+    local viewer, two-sided. The light-count sweep varies ``enabled``: lights set but off must
+    cost nothing."""
     gl.glEnable(gl.GL_LIGHTING)
     for i in range(8):
         light = gl.GL_LIGHT0 + i
         angle = 2 * np.pi * i / 8
-        gl.glEnable(light)
+        (gl.glEnable if i < enabled else gl.glDisable)(light)
         gl.glLightfv(light, gl.GL_POSITION, (3 * np.cos(angle), 3 * np.sin(angle), 2.0, 1.0))
         gl.glLightfv(light, gl.GL_SPOT_DIRECTION, (-np.cos(angle), -np.sin(angle), -0.5))
         gl.glLightf(light, gl.GL_SPOT_CUTOFF, 40.0)
@@ -49,11 +51,29 @@ def eight_spots(gl: GLModule) -> None:
     gl.glEnable(gl.GL_NORMALIZE)
 
 
+def eight_spots(gl: GLModule) -> None:
+    """(c) eight attenuated spot lights, local viewer, two-sided."""
+    spot_lights(gl, 8)
+
+
 SCENES: dict[str, Callable[[GLModule], None]] = {
     "a: directional diffuse": directional_diffuse,
     "b: lecture (local light, local viewer, shininess 50)": lecture,
     "c: 8 attenuated spots, local viewer, two-sided": eight_spots,
 }
+SPOTS_PREFIX = "spots:"  # "spots:K": scene (c) with its first K lights on (the light-count sweep)
+
+
+def spots_name(enabled: int) -> str:
+    return f"{SPOTS_PREFIX}{enabled}"
+
+
+def scene_setup(name: str) -> Callable[[GLModule], None]:
+    """The setup function of a scene of SCENES, or of ``spots_name(K)``."""
+    if name.startswith(SPOTS_PREFIX):
+        enabled = int(name[len(SPOTS_PREFIX):])
+        return lambda gl: spot_lights(gl, enabled)
+    return SCENES[name]
 
 
 def geometry(count: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:

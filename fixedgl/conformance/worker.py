@@ -157,23 +157,33 @@ def draw_feedback(GL: Any, raw: Any, state: dict) -> dict:
     a two-sided triangle's back colors when it faces away in window space)."""
     from fixedgl.conformance.states import apply_state
 
-    vertices, normals, colors = state["vertices"], state["normals"], state["colors"]
-    count = len(vertices)
+    apply_state(GL, state)
+    error = GL.glGetError()
+    if error:
+        return {"primary": None, "window": None, "error": f"glGetError {error:#x} after setting the state"}
     triangles = state.get("triangles") if state.get("primitive") == "GL_TRIANGLES" else None
+    return feedback(GL, raw, state["vertices"], state["normals"], state["colors"], triangles)
+
+
+def feedback(GL: Any, raw: Any, vertices: Any, normals: Any, colors: Any = None, triangles: Any = None
+             ) -> dict:
+    """Draw ``vertices`` with ``normals`` (and ``colors``; None: the current color) under the
+    current state in GL_FEEDBACK / GL_3D_COLOR mode, as points, or as ``triangles`` (index
+    triples) when given; ``{"primary": (N, 4), "window": (N, 3), "error": None}`` or, when the
+    stream is not one record per point (or triangle), an error with None values. Also used by
+    the speed benchmark (``fixedgl.bench.mesa``) to read Mesa's colors of its scenes."""
+    count = len(vertices)
     order = [i for triangle in triangles for i in triangle] if triangles else list(range(count))
     # A point: token, x, y, z, r, g, b, a; a triangle: token, 3, and x, y, z, r, g, b, a per vertex.
     expected = len(triangles) * (2 + 3 * (VALUES_PER_POINT - 1)) if triangles else VALUES_PER_POINT * count
     size = expected + 16
     buffer = (ctypes.c_float * size)()
-    apply_state(GL, state)
-    error = GL.glGetError()
-    if error:
-        return {"primary": None, "window": None, "error": f"glGetError {error:#x} after setting the state"}
     raw.glFeedbackBuffer(size, GL.GL_3D_COLOR, buffer)
     raw.glRenderMode(GL.GL_FEEDBACK)
     GL.glBegin(GL.GL_TRIANGLES if triangles else GL.GL_POINTS)
     for i in order:
-        GL.glColor4f(*colors[i])
+        if colors is not None:
+            GL.glColor4f(*colors[i])
         GL.glNormal3f(*normals[i])
         GL.glVertex3f(*vertices[i])
     GL.glEnd()
