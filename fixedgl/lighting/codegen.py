@@ -217,10 +217,15 @@ def light_kinds(key: LightingKey) -> list[LightKey]:
     return kinds
 
 
+def weighted(light: LightKey) -> bool:
+    """Whether a light's contribution varies with distance or cone (``att_i spot_i`` != 1)."""
+    return light.attenuated or light.spot
+
+
 def _sums(key: KernelKey) -> list[str]:
     """The accumulators the lights of ``key`` add into (only those some light feeds)."""
     lights = key.lighting.lights
-    sums = [f"amb_{c}" for c in RGB if any(light.ambient for light in lights)]
+    sums = [f"amb_{c}" for c in RGB if any(light.ambient and weighted(light) for light in lights)]
     for kind, used in (("dif", any(light.diffuse for light in lights)),
                        ("spec", any(light.specular for light in lights))):
         sums += [f"{kind}{face}_{c}" for face in key.faces for c in RGB if used]
@@ -298,7 +303,7 @@ def _emit_light(src: KernelSource, key: KernelKey, p: str, light: LightKey,
         weight = f"{p}_w"
         src.line(f"{weight} = min({' * '.join(weights)}, LIMIT)")
         src.line(f"{weight} = {weight} if {weight} >= TINY_FACTOR else ZERO")  # no float32 denormals
-    if light.ambient:
+    if light.ambient and weight:  # unweighted, it is a constant: in "scene_" (see ambient_values)
         for c in RGB:
             color = src.uniform(f"{p}_amb_{c}")
             src.line(f"{src.sum(f'amb_{c}')} += {color} * {weight}" if weight

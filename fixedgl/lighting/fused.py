@@ -34,7 +34,15 @@ from pathlib import Path
 
 import numpy as np
 
-from fixedgl.lighting.codegen import POSITION_LIMIT, RGB, VALUE_LIMIT, KernelKey, generate, light_kinds
+from fixedgl.lighting.codegen import (
+    POSITION_LIMIT,
+    RGB,
+    VALUE_LIMIT,
+    KernelKey,
+    generate,
+    light_kinds,
+    weighted,
+)
 from fixedgl.lighting.eye_space import normal_matrix, rescale_factor, safe_normalize
 from fixedgl.lighting.geometry import EYE_AT_INFINITY, cutoff_cosine
 from fixedgl.lighting.kernels import FUSED_MIN_VERTICES
@@ -86,11 +94,18 @@ def _vector(values: dict[str, float], name: str, vector) -> None:
         values[f"{name}_{c}"] = float(value)
 
 
-def state_values(lighting: LightingState, materials: tuple[MaterialState, MaterialState],
-                 modelview: np.ndarray) -> dict[str, float]:
+def state_values(key: LightingKey, lighting: LightingState,
+                 materials: tuple[MaterialState, MaterialState], modelview: np.ndarray) -> dict[str, float]:
     """The values a kernel may read outside its light passes, by the names of
-    :mod:`fixedgl.lighting.codegen`."""
+    :mod:`fixedgl.lighting.codegen`.
+
+    ``scene_`` is the scene's ambient plus the ambient of every light without attenuation or
+    cone (for those, ``a_cm a_cli`` is the same at every vertex: no pass adds it per vertex)."""
     values: dict[str, float] = {}
+    ambient = np.array(lighting.model.ambient[:3], dtype=np.float64)
+    for light in key.lights:
+        if light.ambient and not weighted(light):
+            ambient = ambient + lighting.lights[light.index].ambient[:3]
     for r in range(4):
         for c in range(4):
             values[f"mv{r}{c}"] = float(modelview[r, c])
@@ -99,14 +114,14 @@ def state_values(lighting: LightingState, materials: tuple[MaterialState, Materi
         for c in range(3):
             values[f"nm{r}{c}"] = float(normals[r, c])
     values["rescale"] = rescale_factor(modelview)
-    for c, value in zip(RGB, lighting.model.ambient):
-        values[f"scene_{c}"] = value
+    for c, value in zip(RGB, ambient):
+        values[f"scene_{c}"] = float(value)
     for face, material in zip(("f", "b"), materials):
         for term in ("ambient", "diffuse", "specular", "emission"):
             for ch, value in enumerate(getattr(material, term)):
                 values[f"{face}_{term}_{ch}"] = value
         values[f"{face}_shininess"] = material.shininess
-        for c, e, a, scene in zip(RGB, material.emission, material.ambient, lighting.model.ambient):
+        for c, e, a, scene in zip(RGB, material.emission, material.ambient, ambient):
             values[f"{face}_base_{c}"] = e + a * scene
     return values
 
@@ -147,7 +162,7 @@ def pack_uniforms(kernel: CompiledKernel, key: LightingKey, lighting: LightingSt
                   light_space: np.ndarray | None) -> np.ndarray | None:
     """The ``u`` array of ``kernel``: its state values, then each light kind's lights' values
     (None if a value is out of the kernel's range: the numpy plan then lights the batch)."""
-    values = state_values(lighting, materials, modelview)
+    values = state_values(key, lighting, materials, modelview)
     rows: list[float] = []
     offset = len(kernel.uniforms)
     for group, kind in enumerate(light_kinds(key)):
