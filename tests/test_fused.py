@@ -261,3 +261,19 @@ def test_results_still_held_are_never_recycled() -> None:
     assert id(again.primary) not in identities
     first = light_fused(vertices, normals).primary
     assert all(np.array_equal(lit.primary, first) for lit in kept)
+
+
+def test_small_batches_use_compiled_kernels_and_never_compile(tmp_path, monkeypatch) -> None:
+    monkeypatch.setenv("FIXEDGL_CACHE_DIR", str(tmp_path))  # nothing on disk
+    for table in ("_KERNELS", "_BY_SOURCE", "_SOURCES"):  # nor in this process
+        monkeypatch.setattr(fused, table, {})
+    SCENES["b: lecture (local light, local viewer, shininess 50)"](gl)
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_QUADRATIC_ATTENUATION, 0.25)  # a key no other test uses
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+    vertices, normals = geometry(FUSED_MIN_VERTICES, seed=12)
+    calls, compiled = fused.KERNEL_STATS.calls, fused.KERNEL_STATS.compiled
+    small = fixedgl.light(vertices[:1000], normals[:1000])
+    assert (fused.KERNEL_STATS.calls, fused.KERNEL_STATS.compiled) == (calls, compiled)  # numpy plan
+    light_fused(vertices, normals)  # compiles
+    again = light_fused(vertices[:1000], normals[:1000])  # now the kernel exists: used
+    assert worst(again, small) < TOLERANCE

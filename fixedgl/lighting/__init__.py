@@ -19,7 +19,7 @@ from fixedgl import constants as gl
 from fixedgl import convert
 from fixedgl.lighting.eye_space import eye_normals, eye_positions
 from fixedgl.lighting.fast import PLAN_CACHE_STATS, plan_for
-from fixedgl.lighting.kernels import FUSED_MIN_VERTICES, fused_available
+from fixedgl.lighting.kernels import FUSED_SMALL_VERTICES, fused_available
 from fixedgl.lighting.key import LightingKey, lighting_key
 from fixedgl.lighting.materials import face_material
 from fixedgl.lighting.reference import light_reference
@@ -102,7 +102,7 @@ def _light_fused(ctx: Context, lighting: LightingState, positions: np.ndarray, e
                  normals: np.ndarray, colors: np.ndarray) -> Lit | None:
     """The fused kernel's result (:mod:`fixedgl.lighting.fused`), or None where it does not apply
     (numba missing, a small batch, an extension's model, extreme state values)."""
-    if not fused_available() or len(positions) < FUSED_MIN_VERTICES:
+    if not fused_available() or len(positions) < FUSED_SMALL_VERTICES:
         return None
     from fixedgl.lighting.fused import light_fused
 

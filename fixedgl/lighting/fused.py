@@ -45,7 +45,7 @@ from fixedgl.lighting.codegen import (
 )
 from fixedgl.lighting.eye_space import normal_matrix, rescale_factor, safe_normalize
 from fixedgl.lighting.geometry import EYE_AT_INFINITY, cutoff_cosine
-from fixedgl.lighting.kernels import FUSED_MIN_VERTICES
+from fixedgl.lighting.kernels import FUSED_MIN_VERTICES, FUSED_SMALL_VERTICES
 from fixedgl.lighting.key import LightingKey, LightKey
 from fixedgl.lighting.result import Lit
 from fixedgl.lighting.simd_math import POWER_CONSTANTS
@@ -222,7 +222,7 @@ class CompiledKernel:
     function: Callable
     uniforms: list[tuple[str, str]]  # (name, kind) in the kernel's order
     group_uniforms: list[list[tuple[str, str]]]  # per light kind, each light's values
-    warm: bool = False
+    warm: set[tuple[str, ...]] = field(default_factory=set)  # input dtypes compiled or loaded
 
 
 _KERNELS: dict[KernelKey, CompiledKernel] = {}
@@ -243,26 +243,40 @@ def _writable(directory: Path) -> Path:
 
 
 _BY_SOURCE: dict[str, CompiledKernel] = {}
+_SOURCES: dict[KernelKey, tuple] = {}  # key -> (module name, source, uniforms, group uniforms)
 
 
-def kernel_for(key: KernelKey) -> CompiledKernel:
-    """The compiled kernel of ``key``: from this process, from the disk cache, or generated.
-    Keys that differ only in how many lights of each kind there are share one kernel."""
+def _source(key: KernelKey) -> tuple:
+    known = _SOURCES.get(key)
+    if known is None:
+        source, uniforms, group_uniforms = generate(key)
+        name = "fixedgl_kernel_" + hashlib.sha256((_generator_version() + source).encode()).hexdigest()[:24]
+        known = _SOURCES[key] = (name, source, uniforms, group_uniforms)
+    return known
+
+
+def kernel_for(key: KernelKey, compile: bool = True) -> CompiledKernel | None:
+    """The compiled kernel of ``key``: from this process, from the disk cache, or generated
+    (only if ``compile``; else None). Keys that differ only in how many lights of each kind
+    there are share one kernel."""
     kernel = _KERNELS.get(key)
     if kernel is not None:
         KERNEL_STATS.hits += 1
         return kernel
     with _LOCK:
-        if key in _KERNELS:
-            return _KERNELS[key]
-        source, uniforms, group_uniforms = generate(key)
-        name = "fixedgl_kernel_" + hashlib.sha256(
-            (_generator_version() + source).encode()).hexdigest()[:24]
+        name, source, uniforms, group_uniforms = _source(key)
         kernel = _BY_SOURCE.get(name)
         if kernel is None:
+            if not compile and not _on_disk(name):
+                return None
             kernel = _BY_SOURCE[name] = CompiledKernel(_load(name, source), uniforms, group_uniforms)
         _KERNELS[key] = kernel
         return kernel
+
+
+def _on_disk(name: str) -> bool:
+    """Whether numba has machine code of kernel ``name`` in the cache directory."""
+    return any((cache_directory() / "__pycache__").glob(f"{name}.kernel-*.nbi"))
 
 
 def _load(name: str, source: str) -> Callable:
@@ -280,20 +294,20 @@ def _load(name: str, source: str) -> Callable:
     return module.kernel
 
 
-def _warm(kernel: CompiledKernel, key: KernelKey, args: tuple) -> None:
+def _warm(kernel: CompiledKernel, key: KernelKey, args: tuple, signature: tuple[str, ...]) -> None:
     """Compile (or load) ``kernel`` for these argument types, and account for the time."""
+    loads_before = sum(kernel.function.stats.cache_hits.values())
     start = time.perf_counter()
     kernel.function(*_rows(args, 0, 0, False, False))
     seconds = time.perf_counter() - start
-    hits = sum(kernel.function.stats.cache_hits.values())
-    if hits:
+    if sum(kernel.function.stats.cache_hits.values()) > loads_before:
         KERNEL_STATS.loaded += 1
         KERNEL_STATS.load_seconds += seconds
     else:
         KERNEL_STATS.compiled += 1
         KERNEL_STATS.compile_seconds += seconds
     KERNEL_STATS.per_key_seconds[repr(key)] = seconds
-    kernel.warm = True
+    kernel.warm.add(signature)
 
 
 # --- running ------------------------------------------------------------------------------------
@@ -369,7 +383,7 @@ def light_fused(key: LightingKey, lighting: LightingState, materials: tuple[Mate
     with the float64 reference; it is called for the flagged rows.
     """
     count = len(positions)
-    if count < FUSED_MIN_VERTICES or not supported(key):
+    if count < FUSED_SMALL_VERTICES or not supported(key):
         return None
     light_space = light_space_for(key, normal_mode, modelview)
     pos, _ = _input(positions)
@@ -378,7 +392,10 @@ def light_fused(key: LightingKey, lighting: LightingState, materials: tuple[Mate
     col, one_color = _input(colors) if tracked and colors is not None else (np.zeros((1, 4)), True)
     kernel_key = KernelKey(key, normal_mode, eye_input, pos.shape[1], light_space is not None,
                            one_normal, one_color, bool(np.array_equal(modelview, _IDENTITY)))
-    kernel = kernel_for(kernel_key)
+    # A small batch takes a kernel already compiled (here or on disk), never waits for one.
+    kernel = kernel_for(kernel_key, compile=count >= FUSED_MIN_VERTICES)
+    if kernel is None:
+        return None
     uniforms = pack_uniforms(kernel, key, lighting, materials, modelview, light_space)
     if uniforms is None:
         return None
@@ -386,8 +403,9 @@ def light_fused(key: LightingKey, lighting: LightingState, materials: tuple[Mate
     out = tuple(_recycled((count, 4), np.float32) for _ in outputs)
     flags = _recycled((count,), np.bool_)
     args = (pos, nrm, col, uniforms, out, flags)
-    if not kernel.warm:
-        _warm(kernel, kernel_key, args)
+    signature = (pos.dtype.char, nrm.dtype.char, col.dtype.char)
+    if signature not in kernel.warm:
+        _warm(kernel, kernel_key, args, signature)
     flagged = _run(kernel, kernel_key, count, args)
     KERNEL_STATS.calls += 1
     lit = _lit(out, outputs, count)

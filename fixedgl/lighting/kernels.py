@@ -13,9 +13,12 @@ import importlib
 import os
 
 KERNELS = ("fused", "numpy")
-# Batches smaller than this use the numpy plan: per-call overheads dominate there, and a first
-# compile of a key costs about a second.
+# A batch of this many vertices compiles its state's kernel if it has none (about a second,
+# once per machine: the kernels are cached on disk).
 FUSED_MIN_VERTICES = 4096
+# A smaller batch, down to this, uses a kernel already compiled in this process or on disk, and
+# the numpy plan otherwise (it never waits for a compile).
+FUSED_SMALL_VERTICES = 64
 
 _choice = os.environ.get("FIXEDGL_KERNELS", "fused")
 _numba_present: bool | None = None
