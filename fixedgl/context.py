@@ -8,7 +8,9 @@ thread, falling back to the process-wide default).
 from __future__ import annotations
 
 import threading
+from collections.abc import Callable
 from dataclasses import replace
+from typing import Any
 
 import numpy as np
 
@@ -38,6 +40,7 @@ from fixedgl.raster.state import (
 from fixedgl.raster.textures import TextureObjects
 from fixedgl.state import (
     CAPABILITIES,
+    LIGHTING_INPUT_CAPABILITIES,
     MAX_MODELVIEW_STACK_DEPTH,
     MAX_PROJECTION_STACK_DEPTH,
     MAX_TEXTURE_STACK_DEPTH,
@@ -48,15 +51,38 @@ from fixedgl.state import (
     Vec4,
 )
 
+_LIGHTING_INPUTS = frozenset(LIGHTING_INPUT_CAPABILITIES)
+
+
+class Capabilities(dict):
+    """The glEnable table. Setting a capability the lighting result reads to a new value calls
+    ``on_change`` (the context's :meth:`Context.touch`), however the table is written."""
+
+    def __init__(self, initial: dict[int, bool], on_change: Callable[[], None]) -> None:
+        super().__init__(initial)
+        self._on_change = on_change
+
+    def __setitem__(self, cap: int, value: bool) -> None:
+        if cap in _LIGHTING_INPUTS and self.get(cap) != value:
+            self._on_change()
+        super().__setitem__(cap, value)
+
+    def update(self, *args: Any, **kwargs: Any) -> None:  # type: ignore[override]
+        for cap, value in dict(*args, **kwargs).items():
+            self[cap] = value
+
 
 class Context:
     """The complete state of one fixedgl GL context."""
 
     def __init__(self, width: int = 640, height: int = 480) -> None:
+        # The two parts of :attr:`version`; set first, the setters below bump them.
+        self.lighting_version = 0
+        self.attribute_version = 0
         self.width, self.height = width, height
-        self.lighting = LightingState()
-        self.current = CurrentState()
-        self.enabled: dict[int, bool] = dict(CAPABILITIES)
+        self._lighting = LightingState()
+        self._current = CurrentState()
+        self.enabled: dict[int, bool] = Capabilities(CAPABILITIES, self.touch)
         self.polygon = PolygonState()
         self.matrix_mode: int = gl.GL_MODELVIEW
         self.stacks: dict[int, MatrixStack] = {
@@ -89,8 +115,6 @@ class Context:
         # Where GL_RENDER sends rasterizable primitives: the software rasterizer by default
         # (a framebuffer of width x height); None discards them.
         self.raster: RasterSink | None = Rasterizer(self, width, height)
-        # Bumped by every change the lighting result depends on; lets callers cache lit results.
-        self.version = 0
 
     # --- convenience views -------------------------------------------------------------------
     @property
@@ -109,8 +133,49 @@ class Context:
     def in_begin_end(self) -> bool:
         return self.begin_mode is not None
 
+    # --- the lighting version ---------------------------------------------------------------
+    # ``version`` moves with every change of the state the per-vertex lighting result reads,
+    # other than the modelview. It has two parts: ``lighting_version``, bumped when the lighting
+    # records are replaced (``lighting`` is immutable, replaced as a whole), when an enable of
+    # LIGHTING_INPUT_CAPABILITIES (GL_LIGHTING, GL_LIGHTi, GL_COLOR_MATERIAL, GL_NORMALIZE,
+    # GL_RESCALE_NORMAL) changes, and when the current secondary color changes; and
+    # ``attribute_version``, bumped when the current color or normal changes (they feed vertices
+    # that do not give their own). Both are bumped where the state is written (the setters below
+    # and :class:`Capabilities`), so no entry point can forget it. Writing an equal value may bump
+    # them too; an unchanged version always means an unchanged state. The modelview is left out
+    # on purpose: frame loops reload it every frame, and it is 16 numbers to compare (light
+    # positions are stored in eye space when they are set, so lighting depends on the modelview
+    # at draw time only through the normal matrix and the eye positions). A cache of lit results
+    # keys on the version and the modelview (see :mod:`fixedgl.pipeline.reuse`).
+    @property
+    def version(self) -> int:
+        return self.lighting_version + self.attribute_version
+
     def touch(self) -> None:
-        self.version += 1
+        """Bump :attr:`version` (as if the lighting state had changed: invalidates cached lit results)."""
+        self.lighting_version += 1
+
+    @property
+    def lighting(self) -> LightingState:
+        return self._lighting
+
+    @lighting.setter
+    def lighting(self, value: LightingState) -> None:
+        if value is not self._lighting:
+            self._lighting = value
+            self.lighting_version += 1
+
+    @property
+    def current(self) -> CurrentState:
+        return self._current
+
+    @current.setter
+    def current(self, value: CurrentState) -> None:
+        old, self._current = self._current, value
+        if value.color is not old.color or value.normal is not old.normal:
+            self.attribute_version += 1
+        if value.secondary_color is not old.secondary_color:
+            self.lighting_version += 1
 
     # --- color material: the one place current color flows into the material --------------
     def set_current_color(self, rgba: Vec4) -> None:
@@ -119,17 +184,18 @@ class Context:
         # records are brought up to date once, at glEnd.
         if self.enabled[gl.GL_COLOR_MATERIAL] and self.begin_mode is None:
             self.apply_color_material()
-        self.touch()
 
     def apply_color_material(self) -> None:
         """Copy the current color into every material term GL_COLOR_MATERIAL tracks."""
         tracking = self.lighting.color_material
+        faces = {}
         for face in ("front", "back"):
             terms = tracking.tracked(face)
             if terms:
                 material = getattr(self.lighting, face)
-                changes = {term: self.current.color for term in terms}
-                setattr(self.lighting, face, replace(material, **changes))
+                faces[face] = replace(material, **{term: self.current.color for term in terms})
+        if faces:
+            self.lighting = replace(self.lighting, **faces)
 
     # --- the lighting evaluator, on this context's state ------------------------------------
     def light(self, vertices, normals=None, colors=None, *, precision: str = "float32"):

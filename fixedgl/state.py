@@ -157,6 +157,9 @@ LIGHTING_CAPABILITIES = frozenset(
 TRANSFORM_CAPABILITIES = frozenset(
     {gl.GL_NORMALIZE, gl.GL_RESCALE_NORMAL, *(gl.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES))}
 )
+# The enables the per-vertex lighting result reads (the others only matter after it); changing
+# one bumps the context's version.
+LIGHTING_INPUT_CAPABILITIES = tuple(sorted(LIGHTING_CAPABILITIES | {gl.GL_NORMALIZE, gl.GL_RESCALE_NORMAL}))
 POLYGON_CAPABILITIES = frozenset(
     {gl.GL_CULL_FACE, gl.GL_POLYGON_SMOOTH, gl.GL_POLYGON_STIPPLE, gl.GL_POLYGON_OFFSET_FILL,
      gl.GL_POLYGON_OFFSET_LINE, gl.GL_POLYGON_OFFSET_POINT}
@@ -171,9 +174,13 @@ class PolygonState:
     back_mode: int = gl.GL_FILL
 
 
-@dataclass
+@dataclass(frozen=True)
 class LightingState:
-    """Everything the lighting equation reads, as one snapshot."""
+    """Everything the lighting equation reads, as one snapshot.
+
+    Immutable like the records inside it: a change replaces ``ctx.lighting`` as a whole, which is
+    the one place the context's version (:attr:`fixedgl.context.Context.version`) is bumped for it.
+    """
 
     lights: tuple[LightState, ...] = field(
         default_factory=lambda: tuple(default_light(i) for i in range(MAX_LIGHTS)))
@@ -183,7 +190,8 @@ class LightingState:
     color_material: ColorMaterialState = field(default_factory=ColorMaterialState)
     shade_model: int = gl.GL_SMOOTH
 
-    def replace_light(self, index: int, **changes: object) -> None:
+    def with_light(self, index: int, **changes: object) -> LightingState:
+        """This state with light ``index`` changed."""
         lights = list(self.lights)
         lights[index] = replace(lights[index], **changes)
-        self.lights = tuple(lights)
+        return replace(self, lights=tuple(lights))

@@ -19,6 +19,7 @@ from fixedgl.api.immediate import primitive_mode
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum, invalid_value
+from fixedgl.pipeline import reuse
 from fixedgl.pipeline.arrays import ARRAY_DTYPES, ArrayPointer, as_bytes
 from fixedgl.pipeline.batch import VertexBatch
 from fixedgl.pipeline.output import draw_batch
@@ -144,15 +145,18 @@ def replay_batch(ctx: Context, batch: VertexBatch) -> None:
     draw_batch(ctx, batch)
 
 
-def _draw(ctx: Context, mode: int, indices: np.ndarray) -> None:
+def _draw(ctx: Context, mode: int, indices: np.ndarray, first: int | None = None) -> None:
+    """Draw elements ``indices`` of the enabled arrays (``first``: they are first, first + 1, ...)."""
     if not ctx.arrays.vertex.enabled:
         return  # without the vertex array nothing is drawn
     batch = array_batch(ctx, mode, indices)
     compiling = ctx.lists.compiling
     if compiling is not None:
-        compiling.commands.append((replay_batch, (batch,)))
+        compiling.commands.append((replay_batch, (batch.freeze(),)))  # static: its colors can be reused
         if compiling.mode == gl.GL_COMPILE:
             return
+    else:
+        batch.source = reuse.array_source(ctx, indices, first)  # None: too small to be worth checking
     draw_batch(ctx, batch)
 
 
@@ -162,7 +166,7 @@ def glDrawArrays(ctx: Context, mode: int, first: int, count: int) -> None:
     first, count = convert.integer("glDrawArrays", first), convert.integer("glDrawArrays", count)
     if count < 0 or first < 0:
         raise invalid_value(f"glDrawArrays: first {first} and count {count} must be >= 0")
-    _draw(ctx, mode, np.arange(first, first + count))
+    _draw(ctx, mode, np.arange(first, first + count), first)
 
 
 def _indices(call: str, count: int, type_: int, indices: Any) -> np.ndarray:

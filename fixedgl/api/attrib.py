@@ -9,7 +9,7 @@ GL_ALL_ATTRIB_BITS works.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from typing import Any
 
 from fixedgl import constants as gl
@@ -63,13 +63,8 @@ def _with_enables(caps: frozenset[int], save: Callable[[Context], Any],
     )
 
 
-def _copy_lighting(state: LightingState) -> LightingState:
-    """A shallow copy: the records inside are immutable, only the container is not."""
-    return LightingState(**{f.name: getattr(state, f.name) for f in fields(LightingState)})
-
-
 def _restore_lighting(ctx: Context, saved: LightingState) -> None:
-    ctx.lighting = _copy_lighting(saved)
+    ctx.lighting = saved  # immutable: the saved record itself
 
 
 def _restore_transform(ctx: Context, saved: tuple[int, list[tuple[float, ...]]]) -> None:
@@ -119,7 +114,7 @@ def _restore_texturing(ctx: Context, saved: TexturingState) -> None:
 GROUPS: dict[int, AttribGroup] = {
     gl.GL_CURRENT_BIT: AttribGroup(lambda ctx: ctx.current, _set_attr("current")),
     gl.GL_ENABLE_BIT: AttribGroup(*_enables(None)),
-    gl.GL_LIGHTING_BIT: _with_enables(LIGHTING_CAPABILITIES, lambda ctx: _copy_lighting(ctx.lighting),
+    gl.GL_LIGHTING_BIT: _with_enables(LIGHTING_CAPABILITIES, lambda ctx: ctx.lighting,
                                     _restore_lighting),
     gl.GL_TRANSFORM_BIT: _with_enables(TRANSFORM_CAPABILITIES,
                                        lambda ctx: (ctx.matrix_mode, list(ctx.clip_planes)),
@@ -151,4 +146,3 @@ def glPopAttrib(ctx: Context) -> None:
         raise GLFailure(gl.GL_STACK_UNDERFLOW, "glPopAttrib without a matching glPushAttrib")
     for bit, saved in ctx.attrib_stack.pop():
         GROUPS[bit].restore(ctx, saved)
-    ctx.touch()

@@ -24,7 +24,6 @@ def _set(ctx: Context, cap: int, value: bool) -> None:
     ctx.enabled[key] = value
     if value and not was and key == gl.GL_COLOR_MATERIAL:
         ctx.apply_color_material()  # enabling color material copies the current color at once
-    ctx.touch()
 
 
 @entry_point()

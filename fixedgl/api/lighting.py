@@ -144,8 +144,8 @@ def _set_light(ctx: Context, call: str, light: int, pname: int, params: Any, int
     if pname == ext.FIXEDGL_ATTENUATION_MODEL:
         if values[0] not in ext.ATTENUATION_MODELS:
             raise invalid_enum(f"{values[0]:g} is not a FIXEDGL_ATTENUATION_* model")
-        ctx.lighting.replace_light(index, attenuation_model=convert.named(values[0], ext.ATTENUATION_MODELS))
-        ctx.touch()
+        ctx.lighting = ctx.lighting.with_light(
+            index, attenuation_model=convert.named(values[0], ext.ATTENUATION_MODELS))
         return
     modelview = ctx.modelview
     with np.errstate(invalid="ignore", over="ignore"):  # NaN / Inf values are stored as given
@@ -153,8 +153,8 @@ def _set_light(ctx: Context, call: str, light: int, pname: int, params: Any, int
             values = tuple(float(c) for c in modelview @ np.array(values))
         elif pname == gl.GL_SPOT_DIRECTION:
             values = tuple(float(c) for c in modelview[:3, :3] @ np.array(values))
-    ctx.lighting.replace_light(index, **{param.field: values if param.count > 1 else _as_stored(pname, v)})
-    ctx.touch()
+    ctx.lighting = ctx.lighting.with_light(
+        index, **{param.field: values if param.count > 1 else _as_stored(pname, v)})
 
 
 @entry_point()
@@ -217,15 +217,17 @@ def _set_material(ctx: Context, call: str, face: int, pname: int, params: Any, i
         raise invalid_value(f"shininess {values[0]} is outside [0, {MAX_SHININESS:g}]")
     fields = ("ambient", "diffuse") if pname == gl.GL_AMBIENT_AND_DIFFUSE else (param.field,)
     new_value = values if param.count > 1 else _as_stored(pname, values[0])
+    materials = {}
     for name in faces:
         # While GL_COLOR_MATERIAL is on, the terms it tracks ignore glMaterial.
         tracked = ctx.lighting.color_material.tracked(name) if ctx.enabled[gl.GL_COLOR_MATERIAL] else ()
         changes = {f: new_value for f in fields if f not in tracked}
         if changes:
-            setattr(ctx.lighting, name, replace(getattr(ctx.lighting, name), **changes))
+            materials[name] = replace(getattr(ctx.lighting, name), **changes)
+    if materials:
+        ctx.lighting = replace(ctx.lighting, **materials)
     if ctx.immediate is not None:  # a per-vertex material: applies to the vertices that follow
         ctx.immediate.material_changed(ctx.lighting.front, ctx.lighting.back)
-    ctx.touch()
 
 
 @entry_point(inside_begin=True)
@@ -287,8 +289,7 @@ def _set_light_model(ctx: Context, call: str, pname: int, params: Any, integer: 
         change = convert.named(values[0], ext.SPECULAR_MODELS)
     else:
         change = values[0] != 0
-    ctx.lighting.model = replace(ctx.lighting.model, **{param.field: change})
-    ctx.touch()
+    ctx.lighting = replace(ctx.lighting, model=replace(ctx.lighting.model, **{param.field: change}))
 
 
 @entry_point()
@@ -319,15 +320,15 @@ def glColorMaterial(ctx: Context, face: int, mode: int) -> None:
     _faces(face)
     if mode not in COLOR_MATERIAL_TERMS:
         raise invalid_enum(f"{mode!r} is not a glColorMaterial mode")
-    ctx.lighting.color_material = ColorMaterialState(
-        face=convert.named(face, FACES), mode=convert.named(mode, COLOR_MATERIAL_TERMS))
+    tracking = ColorMaterialState(face=convert.named(face, FACES),
+                                  mode=convert.named(mode, COLOR_MATERIAL_TERMS))
+    ctx.lighting = replace(ctx.lighting, color_material=tracking)
     if ctx.enabled[gl.GL_COLOR_MATERIAL]:
         ctx.apply_color_material()
-    ctx.touch()
 
 
 @entry_point()
 def glShadeModel(ctx: Context, mode: int) -> None:
     if mode not in (gl.GL_FLAT, gl.GL_SMOOTH):
         raise invalid_enum(f"{mode!r} is not GL_FLAT or GL_SMOOTH")
-    ctx.lighting.shade_model = convert.named(mode, (gl.GL_FLAT, gl.GL_SMOOTH))
+    ctx.lighting = replace(ctx.lighting, shade_model=convert.named(mode, (gl.GL_FLAT, gl.GL_SMOOTH)))

@@ -3,7 +3,9 @@ glIsList (GL 2.1 section 5.4).
 
 A list records the commands (with their arguments as they were) that :mod:`fixedgl.entry`
 intercepts while it is compiled; calling it executes them again through the same entry points,
-so errors, Begin/End rules and color-material semantics replay exactly as GL's do.
+so errors, Begin/End rules and color-material semantics replay exactly as GL's do. At glEndList
+the glBegin/glEnd blocks of per-vertex commands become recorded batches
+(:mod:`fixedgl.api.recorded`) that draw the same vertices at once and leave the same state.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import numpy as np
 
 from fixedgl import constants as gl
 from fixedgl import convert
+from fixedgl.api.recorded import record_primitives
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum, invalid_operation, invalid_value
@@ -62,6 +65,8 @@ def glEndList(ctx: Context) -> None:
     lists = ctx.lists
     if lists.compiling is None:
         raise invalid_operation("glEndList without glNewList")
+    # glBegin/glEnd blocks become batches drawn at once (and reusable: their geometry is immutable)
+    lists.compiling.commands = record_primitives(lists.compiling.commands)
     lists.lists[lists.compiling_name] = lists.compiling
     lists.reserved.add(lists.compiling_name)
     lists.compiling, lists.compiling_name = None, 0

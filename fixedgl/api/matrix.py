@@ -19,12 +19,10 @@ def _multiply(ctx: Context, matrix: np.ndarray) -> None:
     stack = ctx.current_stack
     with np.errstate(invalid="ignore", over="ignore"):  # GL takes NaN / Inf matrices as they are
         stack.top = stack.top @ matrix
-    ctx.touch()
 
 
 def _load(ctx: Context, matrix: np.ndarray) -> None:
     ctx.current_stack.top = matrix
-    ctx.touch()
 
 
 @entry_point()
@@ -47,7 +45,6 @@ def glPushMatrix(ctx: Context) -> None:
 @entry_point()
 def glPopMatrix(ctx: Context) -> None:
     ctx.current_stack.pop()
-    ctx.touch()
 
 
 def _matrix_function(name: str, transpose: bool, multiply: bool) -> Any:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -16,6 +16,11 @@ class VertexBatch:
 
     ``material_runs`` lists (first vertex, front, back) where glMaterial changed the material
     between vertices; empty means every vertex uses the context's material.
+
+    ``static``: the batch is immutable geometry (recorded in a display list), so its lit colors
+    can be reused while the state they depend on is unchanged (:mod:`fixedgl.pipeline.reuse`);
+    ``source``: for a draw from client arrays, what :mod:`fixedgl.pipeline.reuse` needs to check
+    that the arrays are unchanged (None: not reusable).
     """
 
     mode: int
@@ -25,9 +30,18 @@ class VertexBatch:
     texcoords: np.ndarray  # (N, 4)
     edge_flags: np.ndarray  # (N,) bool
     material_runs: list[tuple[int, MaterialState, MaterialState]] = field(default_factory=list)
+    static: bool = False
+    source: Any = None
 
     def __len__(self) -> int:
         return len(self.positions)
+
+    def freeze(self) -> VertexBatch:
+        """Mark the batch static (immutable geometry) and its arrays read-only."""
+        for values in (self.positions, self.normals, self.colors, self.texcoords, self.edge_flags):
+            values.flags.writeable = False
+        self.static = True
+        return self
 
 
 class ImmediateBatch:

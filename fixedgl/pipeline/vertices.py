@@ -11,6 +11,7 @@ from fixedgl import constants as gl
 from fixedgl.context import Context
 from fixedgl.lighting import light_eye_space
 from fixedgl.lighting.eye_space import eye_positions
+from fixedgl.pipeline import reuse
 from fixedgl.pipeline.batch import VertexBatch
 
 # Column slices of an attribute row, the form clipping interpolates.
@@ -75,15 +76,10 @@ def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
     return window
 
 
-def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndarray],
-                     precision: str = "float32") -> Vertices:
+def light_batch(ctx: Context, batch: VertexBatch, eye: np.ndarray, precision: str = "float32") -> np.ndarray:
+    """(N, 4, 4) float32 lit colors of a batch whose eye positions are ``eye``: front primary,
+    front secondary, back primary, back secondary (see :class:`Vertices`)."""
     count = len(batch)
-    eye = eye_positions(ctx.modelview, batch.positions)
-    with np.errstate(invalid="ignore", over="ignore"):  # NaN / Inf vertices become unusable below
-        clip = eye @ ctx.projection.T
-    texture_matrix = ctx.stacks[gl.GL_TEXTURE].top
-    texcoords = batch.texcoords if np.array_equal(texture_matrix, np.eye(4)) else \
-        batch.texcoords @ texture_matrix.T
     colors = np.empty((count, 4, 4), dtype=np.float32)
     runs = batch.material_runs or [(0, None, None)]
     bounds = [start for start, _, _ in runs] + [count]
@@ -95,6 +91,20 @@ def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndar
         colors[part, 0], colors[part, 1] = lit.primary, lit.secondary
         colors[part, 2] = lit.primary if lit.back_primary is None else lit.back_primary
         colors[part, 3] = lit.secondary if lit.back_secondary is None else lit.back_secondary
+    return colors
+
+
+def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndarray],
+                     precision: str = "float32") -> Vertices:
+    count = len(batch)
+    eye = eye_positions(ctx.modelview, batch.positions)
+    with np.errstate(invalid="ignore", over="ignore"):  # NaN / Inf vertices become unusable below
+        clip = eye @ ctx.projection.T
+    texture_matrix = ctx.stacks[gl.GL_TEXTURE].top
+    texcoords = batch.texcoords if np.array_equal(texture_matrix, np.eye(4)) else \
+        batch.texcoords @ texture_matrix.T
+    # Static geometry drawn again with the same lighting state and modelview: its colors as before.
+    colors = reuse.lit_colors(ctx, batch, precision, lambda: light_batch(ctx, batch, eye, precision))
     with np.errstate(invalid="ignore"):
         outside = plane_distances(clip, eye, user_planes) < 0
     outcodes = np.zeros(count, dtype=np.int32)

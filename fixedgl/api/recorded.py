@@ -1,0 +1,167 @@
+"""glBegin/glEnd blocks of a display list, recorded as vertex batches (as Mesa's vbo_save does).
+
+A list compiled from immediate mode would replay every glVertex, glNormal and glColor through
+its entry point on each glCallList, and draw a new batch each time. At glEndList every block
+``glBegin ... glEnd`` of the list made only of per-vertex commands (glVertex*, glColor*,
+glNormal*, glTexCoord*, glEdgeFlag*) becomes one :class:`RecordedPrimitive`, which draws the
+same vertices as one batch and leaves the state as the commands would:
+
+* each vertex has the attributes that were current at it; those given before the block's first
+  glColor (glNormal, ...) take the value current when the list is called;
+* afterwards the current color, normal, texture coordinates and edge flag are the last ones the
+  block gave, and GL_COLOR_MATERIAL copies the current color into the material, as glEnd does.
+
+The batches are immutable (``VertexBatch.static``), so their lit colors are reused while the
+state is unchanged (:mod:`fixedgl.pipeline.reuse`). Blocks with anything else inside
+(glMaterial, glCallList, a command GL forbids there), with an argument the commands reject, or
+with an invalid mode stay commands; a block called while a primitive is already open (glCallList
+between glBegin and glEnd) replays its commands, errors included. ``RECORD_PRIMITIVES = False``
+keeps every block as commands.
+"""
+
+from __future__ import annotations
+
+import pickle
+from typing import Any
+
+import numpy as np
+
+from fixedgl import constants as gl
+from fixedgl.api.current import COLOR_FUNCTIONS, NORMAL_FUNCTIONS, TEXCOORD_FUNCTIONS
+from fixedgl.api.immediate import VERTEX_FUNCTIONS, glBegin, glEdgeFlag, glEdgeFlagv, glEnd, primitive_mode
+from fixedgl.context import Context
+from fixedgl.pipeline.batch import ImmediateBatch, VertexBatch
+from fixedgl.pipeline.output import draw_batch
+from fixedgl.state import CurrentState
+
+RECORD_PRIMITIVES = True
+PER_VERTEX = frozenset([*VERTEX_FUNCTIONS.values(), *COLOR_FUNCTIONS.values(), *NORMAL_FUNCTIONS.values(),
+                        *TEXCOORD_FUNCTIONS.values(), glEdgeFlag, glEdgeFlagv])
+# (CurrentState field, width, dtype) of the attributes a vertex records.
+ATTRIBUTES = (("color", 4, np.float64), ("normal", 3, np.float64), ("texture_coords", 4, np.float64),
+              ("edge_flag", None, bool))
+MAX_VARIANTS = 8  # batches kept per block for different values current at the call
+
+Command = tuple[Any, tuple[Any, ...]]
+
+
+class _Unset:
+    """Stands for "the value current when the list is called" in the dry run."""
+
+    def __repr__(self) -> str:
+        return "<current at the call>"
+
+
+UNSET = CurrentState(color=_Unset(), secondary_color=_Unset(), normal=_Unset(),  # type: ignore[arg-type]
+                     texture_coords=_Unset(), edge_flag=_Unset())  # type: ignore[arg-type]
+
+
+def record_primitives(commands: list[Command]) -> list[Command]:
+    """``commands`` with each block of per-vertex commands replaced by a RecordedPrimitive."""
+    if not RECORD_PRIMITIVES:
+        return commands
+    result: list[Command] = []
+    scratch: Context | None = None
+    i = 0
+    while i < len(commands):
+        if commands[i][0] is glBegin:
+            end = i + 1
+            while end < len(commands) and commands[end][0] in PER_VERTEX:
+                end += 1
+            if end < len(commands) and commands[end][0] is glEnd:
+                scratch = scratch or Context(1, 1)
+                recorded = RecordedPrimitive.record(scratch, commands[i:end + 1])
+                if recorded is not None:
+                    result.append((recorded, ()))
+                    i = end + 1
+                    continue
+        result.append(commands[i])
+        i += 1
+    return result
+
+
+class RecordedPrimitive:
+    """One glBegin/glEnd block of a display list as a batch; ``execute`` is its command."""
+
+    def __init__(self, commands: list[Command], mode: int, positions: np.ndarray,
+                 columns: dict[str, tuple[int, np.ndarray]], final: dict[str, Any]) -> None:
+        self.commands = commands  # what it was recorded from (replayed inside an open primitive)
+        self.mode = mode
+        self.positions = positions
+        # per attribute: (leading vertices taking the value current at the call, the others' values)
+        self.columns = columns
+        self.final = final  # the attributes the block leaves current (those it set)
+        self.variants: dict[bytes, VertexBatch] = {}
+        self.last: tuple[tuple[Any, ...], VertexBatch] | None = None  # the values last called with
+
+    def __repr__(self) -> str:
+        return f"<recorded primitive: mode {self.mode}, {len(self.positions)} vertices>"
+
+    @staticmethod
+    def record(scratch: Context, commands: list[Command]) -> RecordedPrimitive | None:
+        """Run the block's commands on a scratch context: the vertices and attributes they give,
+        or None if a command rejects its arguments (it then fails on each call, as it should)."""
+        scratch.current = UNSET
+        try:
+            mode = primitive_mode(*commands[0][1])
+            scratch.begin_mode, scratch.immediate = mode, ImmediateBatch(mode)
+            for command, args in commands[1:-1]:
+                command.impl(scratch, *args)
+        except Exception:  # noqa: BLE001 - whatever a command raises, it raises again on each call
+            return None
+        finally:
+            scratch.begin_mode = None
+        recorded = scratch.immediate
+        scratch.immediate = None
+        assert recorded is not None
+        count = len(recorded.positions)
+        positions = np.array(recorded.positions, dtype=np.float64).reshape(count, 4)
+        columns = {}
+        for name, width, dtype in ATTRIBUTES:
+            values = [getattr(a, name) for a in recorded.attributes]
+            unset = next((k for k, v in enumerate(values) if not isinstance(v, _Unset)), count)
+            shape = (count - unset, width) if width else (count - unset,)
+            columns[name] = (unset, np.array(values[unset:], dtype=dtype).reshape(shape))
+        final = {name: getattr(scratch.current, name) for name, _, _ in ATTRIBUTES
+                 if not isinstance(getattr(scratch.current, name), _Unset)}
+        return RecordedPrimitive(list(commands), mode, positions, columns, final)
+
+    def batch(self, current: CurrentState) -> VertexBatch:
+        """The block's vertices when ``current`` holds the attributes current at the call."""
+        at_call = tuple(getattr(current, name) for name, _, _ in ATTRIBUTES if self.columns[name][0])
+        if self.last is not None and all(a is b for a, b in zip(at_call, self.last[0])):
+            return self.last[1]  # the same values (the same objects: nothing was set since)
+        key = pickle.dumps(at_call)  # exact: 0.0 and -0.0 are different calls
+        batch = self.variants.get(key)
+        if batch is None:
+            if len(self.variants) >= MAX_VARIANTS:
+                self.variants.pop(next(iter(self.variants)))
+            batch = self.variants[key] = self._build(current)
+        self.last = (at_call, batch)
+        return batch
+
+    def _build(self, current: CurrentState) -> VertexBatch:
+        arrays = {}
+        for name, width, dtype in ATTRIBUTES:
+            unset, tail = self.columns[name]
+            if unset:
+                value = np.array(getattr(current, name), dtype=dtype)
+                head = np.broadcast_to(value, (unset, width) if width else (unset,))
+                tail = np.concatenate([head, tail])
+            arrays[name] = tail
+        return VertexBatch(mode=self.mode, positions=self.positions, normals=arrays["normal"],
+                           colors=arrays["color"], texcoords=arrays["texture_coords"],
+                           edge_flags=arrays["edge_flag"]).freeze()
+
+    def execute(self, ctx: Context, args: tuple[Any, ...]) -> None:
+        if ctx.begin_mode is not None:  # a primitive is open: the commands, with their errors
+            for command, command_args in self.commands:
+                command.execute(ctx, command_args)
+            return
+        batch = self.batch(ctx.current)
+        if self.final:
+            ctx.current = ctx.current._replace(**self.final)
+        if ctx.enabled[gl.GL_COLOR_MATERIAL]:
+            ctx.apply_color_material()  # as glEnd does: the tracked terms take the last color
+        draw_batch(ctx, batch)
+        ctx.errors.raise_pending(glEnd)  # as glEnd reports errors (none are raised inside here)
