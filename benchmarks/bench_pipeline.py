@@ -27,7 +27,9 @@ def best_of(function, repeats: int = 3) -> float:
 
 
 def main(count: int = 999_999) -> None:
-    fixedgl.make_current(fixedgl.Context())
+    ctx = fixedgl.Context()
+    ctx.raster = None  # the geometry pipeline only (benchmarks/bench_raster.py times rasterizing)
+    fixedgl.make_current(ctx)
     lecture_state()
     gl.glEnable(gl.GL_NORMALIZE)
     gl.glMatrixMode(gl.GL_PROJECTION)

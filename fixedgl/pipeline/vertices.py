@@ -56,7 +56,11 @@ class Vertices:
 
 def plane_distances(clip: np.ndarray, eye: np.ndarray, user_planes: list[np.ndarray]) -> np.ndarray:
     """(..., P) signed distances to the view-volume planes and the user planes (inside >= 0)."""
-    distances = [clip @ VIEW_VOLUME.T]
+    # clip @ VIEW_VOLUME.T, written out: the same sums (each plane has two unit coefficients),
+    # and a BLAS product of this shape is two orders of magnitude slower than six subtractions.
+    x, y, z, w = clip[..., 0], clip[..., 1], clip[..., 2], clip[..., 3]
+    with np.errstate(invalid="ignore", over="ignore"):
+        distances = [np.stack([w - x, x + w, w - y, y + w, z + w, w - z], axis=-1)]
     if user_planes:
         distances.append(eye @ np.array(user_planes).T)
     return np.concatenate(distances, axis=-1)
