@@ -209,6 +209,7 @@ def best_of_rounds(jobs: list[tuple[Any, Callable[[], float], int]], rounds: int
 
 
 _STARTED = time.perf_counter()
+CALLS_PER_TIMING = 3  # consecutive calls per timing of the fast implementations (best taken)
 
 
 def _progress(message: str) -> None:
@@ -263,15 +264,19 @@ def measure(count: int, repeats: int, mesa: dict[str, Any], softpipe_count: int 
             errors[name, driver] = np.max(np.abs(mesa_colors - front[name]), axis=-1)
     counts = {**dict.fromkeys(FIXEDGL_MODES, count), "llvmpipe": count, "softpipe": softpipe_count}
 
+    # Each timing of a round is the best of a few consecutive calls (draws), on both sides: a
+    # frame loop's steady state, not the first call after another implementation ran.
     def mesa_job(driver: str, name: str) -> Callable[[], float]:
         def job() -> float:
-            seconds, first = mesa[driver].time(name, count, counts[driver], 1)
+            seconds, first = mesa[driver].time(name, count, counts[driver],
+                                               1 if driver == "softpipe" else CALLS_PER_TIMING)
             results.warmup[name].setdefault(driver, first)  # the first draw compiles the vertex program
             return seconds
         return job
 
     def fixedgl_job(name: str, mode: str) -> Callable[[], float]:
-        return lambda: scenes[name].time(vertices, normals, mode)
+        calls = CALLS_PER_TIMING if mode in ("fused", "fused1") else 1
+        return lambda: scenes[name].time(vertices, normals, mode, calls)
 
     jobs: list[tuple[Any, Callable[[], float], int]] = []
     for name in SCENES:

@@ -295,7 +295,7 @@ def _emit_light(src: KernelSource, key: KernelKey, p: str, light: LightKey,
         # cos^e with a large e magnifies every rounding of cos near 1: the power takes
         # cos - 1 = -|VP + s|^2 / 2 as well (VP and s are unit vectors), exact to float32.
         offset = _half_squared_distance(src, f"{p}_sd", vp, direction, "+")
-        src.line(f"{p}_spot = power_near_one(max({p}_cos, ZERO), -{offset}, {exponent}, k)")
+        src.line(f"{p}_spot = power_near_one({p}_cos, -{offset}, {exponent}, k)")  # cos < 0: zeroed below
         src.line(f"{p}_spot = {p}_spot if {p}_cos >= {cutoff} else ZERO")
         weights.append(f"{p}_spot")
     weight = None
@@ -310,7 +310,13 @@ def _emit_light(src: KernelSource, key: KernelKey, p: str, light: LightKey,
                      else f"{src.sum(f'amb_{c}')} += {color}")
     src.line(f"{p}_ndl = {src.dot(normal, vp)}")
     unit = key.normal_mode == "normalize"  # then n . VP and n . h are at most 1: no caps
-    if light.diffuse:
+    if light.diffuse and unit and weight:  # w >= 0: max(+-ndl, 0) w = max(+-(ndl w), 0)
+        src.line(f"{p}_ndlw = {p}_ndl * {weight}")
+        for face, sign in zip(key.faces, ("", "-")):
+            src.line(f"{p}_d{face} = max({sign}{p}_ndlw, ZERO)")
+            for c in RGB:
+                src.line(f"{src.sum(f'dif{face}_{c}')} += {p}_d{face} * {src.uniform(f'{p}_dif_{c}')}")
+    elif light.diffuse:
         for face, sign in zip(key.faces, ("", "-")):
             factor = f"max({sign}{p}_ndl, ZERO)" if unit else f"min(max({sign}{p}_ndl, ZERO), LIMIT)"
             if weight:
@@ -335,19 +341,21 @@ def _emit_specular(src: KernelSource, key: KernelKey, p: str, light: LightKey, v
     src.line(f"{p}_ndh = {src.dot(normal, h)}")
     shininess = {face: src.uniform(f"{face}_shininess") for face in key.faces}
     unit = key.normal_mode == "normalize"
-    # With unit n and h, n . h - 1 = -|n - h|^2 / 2 (for the back face, -n: |n + h|^2 / 2),
+    # With unit n and h, n . h - 1 = -|n - h|^2 / 2 (for the back face, -n: -|n + h|^2 / 2),
     # exact to float32 where the power is steepest.
-    offsets = [_half_squared_distance(src, f"{p}_hd{face}", normal, h, sign)
-               for face, sign in zip(key.faces, "-+")] if unit else []
     if len(key.faces) == 2:  # one face at most is lit: one power serves both
         src.line(f"{p}_lit = {p}_ndl > ZERO")
         src.line(f"{p}_base = {p}_ndh if {p}_lit else -{p}_ndh")
         exponent = f"({shininess['f']} if {p}_lit else {shininess['b']})"
-        offset = f"-({offsets[0]} if {p}_lit else {offsets[1]})" if unit else None
+        if unit:  # the lit face's normal: n or -n
+            facing = tuple(f"{p}_fn{c}" for c in "xyz")
+            src.line("; ".join(f"{f} = {n} if {p}_lit else -{n}" for f, n in zip(facing, normal)))
+            offset = f"-{_half_squared_distance(src, f'{p}_hd', facing, h, '-')}"
     else:
         src.line(f"{p}_base = {p}_ndh")
         exponent = shininess["f"]
-        offset = f"-{offsets[0]}" if unit else None
+        if unit:
+            offset = f"-{_half_squared_distance(src, f'{p}_hd', normal, h, '-')}"
     if unit:
         src.line(f"{p}_pow = power_near_one(max({p}_base, ZERO), {offset}, {exponent}, k)")
     else:
