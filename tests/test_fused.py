@@ -251,6 +251,13 @@ def test_without_numba_the_numpy_plans_light_everything() -> None:
     assert kind == "numpy" and 0 < float(brightest) <= 1
 
 
+def test_results_dropped_are_recycled() -> None:
+    SCENES["a: directional diffuse"](gl)
+    vertices, normals = geometry(10_000)
+    address = light_fused(vertices, normals).primary.ctypes.data
+    assert light_fused(vertices, normals).primary.ctypes.data == address
+
+
 def test_results_still_held_are_never_recycled() -> None:
     SCENES["a: directional diffuse"](gl)
     vertices, normals = geometry(10_000)

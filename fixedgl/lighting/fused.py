@@ -51,8 +51,10 @@ from fixedgl.lighting.result import Lit
 from fixedgl.lighting.simd_math import POWER_CONSTANTS
 from fixedgl.state import LightingState, LightState, MaterialState
 
-# Each thread takes at least this many vertices (the kernels release the GIL).
+# Each thread takes at least this many vertices (the kernels release the GIL); the calling
+# thread takes the first share itself.
 MIN_VERTICES_PER_THREAD = 32768
+MIN_WORK_FOR_THREADS = 3  # see vertex_work
 
 
 @dataclass
@@ -325,7 +327,7 @@ def thread_count() -> int:
 def _pool() -> ThreadPoolExecutor:
     global _POOL
     if _POOL is None:
-        _POOL = ThreadPoolExecutor(thread_count(), thread_name_prefix="fixedgl-light")
+        _POOL = ThreadPoolExecutor(max(1, thread_count() - 1), thread_name_prefix="fixedgl-light")
     return _POOL
 
 
@@ -342,16 +344,25 @@ def _rows(args: tuple, start: int, stop: int, one_normal: bool, one_color: bool)
             tuple(o[part].ravel() for o in outs), flags[part])
 
 
+def vertex_work(key: KernelKey) -> int:
+    """A rough count of the passes' work per vertex, in units of a directional diffuse light."""
+    work = 1 + key.lighting.local_viewer
+    for light in key.lighting.lights:
+        work += 1 + light.specular + light.spot + light.attenuated + (not light.directional)
+    return work
+
+
 def _run(kernel: CompiledKernel, key: KernelKey, count: int, args: tuple) -> int:
+    # A batch whose work is mostly streaming memory (one directional diffuse light: 28 bytes
+    # per vertex) is not faster on two cores, which share the memory bus; it stays on this one.
     threads = min(thread_count(), count // MIN_VERTICES_PER_THREAD)
-    if threads <= 1:
+    if threads <= 1 or vertex_work(key) < MIN_WORK_FOR_THREADS:
         return kernel.function(*_rows(args, 0, count, key.one_normal, key.one_color))
-    # A few chunks per thread: a core slowed by a neighbour takes fewer of them.
-    chunks = min(threads * 4, count // MIN_VERTICES_PER_THREAD)
-    bounds = np.linspace(0, count, chunks + 1).astype(int)
+    bounds = np.linspace(0, count, threads + 1).astype(int)
     jobs = [_pool().submit(kernel.function, *_rows(args, int(a), int(b), key.one_normal, key.one_color))
-            for a, b in zip(bounds[:-1], bounds[1:])]
-    return sum(job.result() for job in jobs)
+            for a, b in zip(bounds[1:-1], bounds[2:])]
+    flagged = kernel.function(*_rows(args, 0, int(bounds[1]), key.one_normal, key.one_color))
+    return flagged + sum(job.result() for job in jobs)
 
 
 def _input(array: np.ndarray) -> tuple[np.ndarray, bool]:
@@ -385,20 +396,31 @@ def light_fused(key: LightingKey, lighting: LightingState, materials: tuple[Mate
     count = len(positions)
     if count < FUSED_SMALL_VERTICES or not supported(key):
         return None
-    light_space = light_space_for(key, normal_mode, modelview)
     pos, _ = _input(positions)
     nrm, one_normal = _input(normals)
     tracked = bool(key.tracked_front or key.tracked_back)
-    col, one_color = _input(colors) if tracked and colors is not None else (np.zeros((1, 4)), True)
-    kernel_key = KernelKey(key, normal_mode, eye_input, pos.shape[1], light_space is not None,
-                           one_normal, one_color, bool(np.array_equal(modelview, _IDENTITY)))
-    # A small batch takes a kernel already compiled (here or on disk), never waits for one.
-    kernel = kernel_for(kernel_key, compile=count >= FUSED_MIN_VERTICES)
-    if kernel is None:
-        return None
-    uniforms = pack_uniforms(kernel, key, lighting, materials, modelview, light_space)
-    if uniforms is None:
-        return None
+    col, one_color = _input(colors) if tracked and colors is not None else (_NO_COLORS, True)
+    # The state records are immutable: the same objects and modelview give the same kernel and
+    # state values (a frame loop pays for packing them once per state change).
+    memo = (key, normal_mode, eye_input, pos.shape[1], one_normal, one_color, modelview.tobytes(),
+            id(lighting), id(materials[0]), id(materials[1]))
+    prepared = _PREPARED.get(memo)
+    if prepared is None or prepared[0] is not lighting or prepared[1] is not materials[0] \
+            or prepared[2] is not materials[1]:
+        light_space = light_space_for(key, normal_mode, modelview)
+        kernel_key = KernelKey(key, normal_mode, eye_input, pos.shape[1], light_space is not None,
+                               one_normal, one_color, bool(np.array_equal(modelview, _IDENTITY)))
+        # A small batch takes a kernel already compiled (here or on disk), never waits for one.
+        kernel = kernel_for(kernel_key, compile=count >= FUSED_MIN_VERTICES)
+        if kernel is None:
+            return None
+        uniforms = pack_uniforms(kernel, key, lighting, materials, modelview, light_space)
+        if uniforms is None:
+            return None
+        if len(_PREPARED) >= 64:
+            _PREPARED.clear()
+        prepared = _PREPARED[memo] = (lighting, materials[0], materials[1], kernel_key, kernel, uniforms)
+    kernel_key, kernel, uniforms = prepared[3:]
     outputs = kernel_key.outputs
     out = tuple(_recycled((count, 4), np.float32) for _ in outputs)
     flags = _recycled((count,), np.bool_)
@@ -418,6 +440,8 @@ def light_fused(key: LightingKey, lighting: LightingState, materials: tuple[Mate
 
 _BLACK = np.array([0.0, 0.0, 0.0, 1.0], dtype=np.float32)
 _IDENTITY = np.eye(4)
+_NO_COLORS = np.zeros((1, 4))
+_PREPARED: dict[tuple, tuple] = {}
 _POOL_LOCK = threading.Lock()
 _RECYCLABLE: dict[tuple, list[np.ndarray]] = {}
 _POOL_DEPTH = 4  # arrays kept per shape
@@ -433,9 +457,10 @@ def _recycled(shape: tuple[int, ...], dtype) -> np.ndarray:
     key = (shape, np.dtype(dtype).str)
     with _POOL_LOCK:
         arrays = _RECYCLABLE.setdefault(key, [])
-        for position, array in enumerate(arrays):
-            if sys.getrefcount(array) <= 3:  # the list, the loop variable, the argument
-                arrays.append(arrays.pop(position))  # most recently used last
+        for position in range(len(arrays)):  # (enumerate's cached tuple would hold a reference)
+            if sys.getrefcount(arrays[position]) <= 2:  # the list and the argument: nobody else
+                array = arrays.pop(position)
+                arrays.append(array)  # most recently used last
                 return array
         array = np.empty(shape, dtype=dtype)
         arrays.append(array)
