@@ -254,8 +254,9 @@ def test_without_numba_the_numpy_plans_light_everything() -> None:
 def test_results_dropped_are_recycled() -> None:
     SCENES["a: directional diffuse"](gl)
     vertices, normals = geometry(10_000)
-    address = light_fused(vertices, normals).primary.ctypes.data
-    assert light_fused(vertices, normals).primary.ctypes.data == address
+    light_fused(vertices, normals)
+    pool = {array.ctypes.data for array in fused._RECYCLABLE[((10_000, 4), "<f4")]}
+    assert light_fused(vertices, normals).primary.ctypes.data in pool  # no new allocation
 
 
 def test_results_still_held_are_never_recycled() -> None:
