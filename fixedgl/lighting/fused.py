@@ -278,7 +278,7 @@ def kernel_for(key: KernelKey, compile: bool = True) -> CompiledKernel | None:
 
 def _on_disk(name: str) -> bool:
     """Whether numba has machine code of kernel ``name`` in the cache directory."""
-    return any((cache_directory() / "__pycache__").glob(f"{name}.kernel-*.nbi"))
+    return any((_writable(cache_directory()) / "__pycache__").glob(f"{name}.kernel-*.nbi"))
 
 
 def _load(name: str, source: str) -> Callable:
