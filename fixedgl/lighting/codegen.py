@@ -168,7 +168,8 @@ def generate(key: KernelKey) -> tuple[str, list[tuple[str, str]], list[list[tupl
     lk = key.lighting
     sums = _sums(key)
     src = KernelSource(sums)
-    for group in range(len(light_kinds(lk))):
+    kinds = light_kinds(lk)
+    for group in range(len(kinds)):
         src.uniform(f"group{group}_count", "wide")
         src.uniform(f"group{group}_offset", "wide")
     src.begin_pass()  # the vertex pass
@@ -188,7 +189,7 @@ def generate(key: KernelKey) -> tuple[str, list[tuple[str, str]], list[list[tupl
     for name in sums:
         src.line(f"{src.sum(name)} = ZERO")
     src.line("flags[i] = bad")
-    for group, light in enumerate(light_kinds(key.lighting)):
+    for group, light in enumerate(kinds):
         src.begin_pass(group)  # once per light of this kind, its values loaded first
         src.line("bad = False")
         position = None
@@ -205,13 +206,18 @@ def generate(key: KernelKey) -> tuple[str, list[tuple[str, str]], list[list[tupl
     return _assemble(key, src), src.uniforms, src.group_uniforms
 
 
+def light_kind(light: LightKey) -> LightKey:
+    """What a light pass is specialised on: the light's key without its index."""
+    return replace(light, index=0)
+
+
 def light_kinds(key: LightingKey) -> list[LightKey]:
     """The distinct kinds of light in ``key`` (a LightKey with index 0), in first-seen order.
     The kernel has one pass per kind, run for each light of it: its source does not depend on
     how many lights there are, so one compiled kernel serves one light or eight."""
     kinds: list[LightKey] = []
     for light in key.lights:
-        kind = replace(light, index=0)
+        kind = light_kind(light)
         if kind not in kinds:
             kinds.append(kind)
     return kinds

@@ -29,7 +29,7 @@ import threading
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -40,6 +40,7 @@ from fixedgl.lighting.codegen import (
     VALUE_LIMIT,
     KernelKey,
     generate,
+    light_kind,
     light_kinds,
     weighted,
 )
@@ -169,7 +170,7 @@ def pack_uniforms(kernel: CompiledKernel, key: LightingKey, lighting: LightingSt
     offset = len(kernel.uniforms)
     for group, kind in enumerate(light_kinds(key)):
         names = kernel.group_uniforms[group]
-        members = [light for light in key.lights if replace(light, index=0) == kind]
+        members = [light for light in key.lights if light_kind(light) == kind]
         values[f"group{group}_count"] = len(members)
         values[f"group{group}_offset"] = offset + len(rows)
         for member in members:
