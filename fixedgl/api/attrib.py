@@ -26,6 +26,8 @@ from fixedgl.state import (
     LightingState,
 )
 
+__all__ = ["glPopAttrib", "glPushAttrib"]
+
 COLOR_BUFFER_CAPABILITIES = frozenset(
     {gl.GL_BLEND, gl.GL_ALPHA_TEST, gl.GL_DITHER, gl.GL_COLOR_LOGIC_OP, gl.GL_INDEX_LOGIC_OP})
 TEXTURE_CAPABILITIES = frozenset(

@@ -11,6 +11,8 @@ from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum
 from fixedgl.state import CAPABILITIES
 
+__all__ = ["glCullFace", "glDisable", "glEnable", "glFrontFace", "glIsEnabled"]
+
 
 def _capability(cap: int) -> int:
     if cap not in CAPABILITIES:

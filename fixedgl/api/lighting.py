@@ -28,6 +28,10 @@ from fixedgl.state import (
     ColorMaterialState,
 )
 
+__all__ = ["glColorMaterial", "glGetLightfv", "glGetLightiv", "glGetMaterialfv", "glGetMaterialiv",
+    "glLightModelf", "glLightModelfv", "glLightModeli", "glLightModeliv", "glLightf", "glLightfv",
+    "glLighti", "glLightiv", "glMaterialf", "glMaterialfv", "glMateriali", "glMaterialiv", "glShadeModel"]
+
 
 @dataclass(frozen=True)
 class Param:

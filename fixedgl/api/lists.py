@@ -23,6 +23,9 @@ from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum, invalid_operation, invalid_value
 from fixedgl.pipeline.state import MAX_LIST_NESTING, DisplayList
 
+__all__ = ["glCallList", "glCallLists", "glDeleteLists", "glEndList", "glGenLists", "glIsList",
+    "glListBase", "glNewList"]
+
 LIST_MODES = (gl.GL_COMPILE, gl.GL_COMPILE_AND_EXECUTE)
 # glCallLists name types, and how many bytes the GL_n_BYTES ones combine (big-endian).
 NAME_DTYPES = {gl.GL_BYTE: np.int8, gl.GL_UNSIGNED_BYTE: np.uint8, gl.GL_SHORT: np.int16,

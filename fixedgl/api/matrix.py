@@ -12,6 +12,11 @@ from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum
 
+__all__ = ["glFrustum", "glLoadIdentity", "glLoadMatrixd", "glLoadMatrixf", "glLoadTransposeMatrixd",
+    "glLoadTransposeMatrixf", "glMatrixMode", "glMultMatrixd", "glMultMatrixf", "glMultTransposeMatrixd",
+    "glMultTransposeMatrixf", "glOrtho", "glPopMatrix", "glPushMatrix", "glRotated", "glRotatef",
+    "glScaled", "glScalef", "glTranslated", "glTranslatef"]
+
 MATRIX_MODES = (gl.GL_MODELVIEW, gl.GL_PROJECTION, gl.GL_TEXTURE)
 
 

@@ -1,7 +1,9 @@
 """glGet{Booleanv,Integerv,Floatv,Doublev} and glGetError.
 
 ``QUERIES`` maps each pname to a reader of the context and the rule for turning its values into
-integers (GL 2.1 section 6.1.2, as Mesa 22.3 applies it). Results come back as PyOpenGL returns
+integers (GL 2.1 section 6.1.2, as Mesa 22.3 applies it). The table below holds the core state;
+an area with state of its own (fog, stencil, pixel transfer, ...) keeps its rows beside its entry
+points, in a ``QUERIES`` dict of the same shape, and is merged in at the end of this module. Results come back as PyOpenGL returns
 them: a numpy scalar for one value, an array for several, a 4x4 array for matrices (element
 [i][j] is column i, row j, i.e. GL's column-major memory).
 """
@@ -39,6 +41,8 @@ from fixedgl.state import (
     MAX_PROJECTION_STACK_DEPTH,
     MAX_TEXTURE_STACK_DEPTH,
 )
+
+__all__ = ["glGetBooleanv", "glGetDoublev", "glGetError", "glGetFloatv", "glGetIntegerv"]
 
 Reader = Callable[[Context], Any]
 # Integer conversions by kind. "mapped": colors/normals/matrices (Mesa's FLOAT_TO_INT);
@@ -149,6 +153,11 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     gl.GL_STENCIL_BITS: (lambda c: 0, "exact"),
     gl.GL_DOUBLEBUFFER: (lambda c: False, "exact"),
 } | {cap: ((lambda c, cap=cap: c.enabled[cap]), "exact") for cap in CAPABILITIES}
+
+# The areas' own tables (each a dict pname -> (reader, integer rule), like the one above).
+AREA_QUERIES: tuple[dict[int, tuple[Reader, str]], ...] = ()
+for _table in AREA_QUERIES:
+    QUERIES.update(_table)
 
 
 def _read(ctx: Context, pname: int) -> tuple[np.ndarray, str]:

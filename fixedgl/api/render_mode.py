@@ -16,6 +16,9 @@ from fixedgl.errors import GLError, GLFailure, invalid_enum, invalid_operation, 
 from fixedgl.pipeline.feedback import DEPTH_SCALE, FEEDBACK_LAYOUT, emit_feedback, write_hit_record
 from fixedgl.pipeline.state import MAX_NAME_STACK_DEPTH
 
+__all__ = ["glFeedbackBuffer", "glInitNames", "glLoadName", "glPassThrough", "glPopName", "glPushName",
+    "glRenderMode", "glSelectBuffer"]
+
 RENDER_MODES = (gl.GL_RENDER, gl.GL_SELECT, gl.GL_FEEDBACK)
 
 

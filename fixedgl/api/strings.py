@@ -8,6 +8,8 @@ from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum
 
+__all__ = ["glGetString"]
+
 STRINGS: dict[int, bytes] = {
     gl.GL_VENDOR: b"fixedgl",
     gl.GL_RENDERER: b"fixedgl software fixed-function pipeline",

@@ -14,6 +14,8 @@ from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum, invalid_value
 from fixedgl.pipeline.state import MAX_CLIP_PLANES
 
+__all__ = ["glClipPlane", "glDepthRange", "glGetClipPlane", "glPolygonMode", "glViewport"]
+
 MAX_VIEWPORT_DIMS = (16384, 16384)  # Mesa llvmpipe's limit
 POLYGON_MODES = (gl.GL_POINT, gl.GL_LINE, gl.GL_FILL)
 
