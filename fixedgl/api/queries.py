@@ -3,9 +3,9 @@
 ``QUERIES`` maps each pname to a reader of the context and the rule for turning its values into
 integers (GL 2.1 section 6.1.2, as Mesa 22.3 applies it). The table below holds the core state;
 an area with state of its own (fog, stencil, pixel transfer, ...) keeps its rows beside its entry
-points, in a ``QUERIES`` dict of the same shape, and is merged in at the end of this module. Results come back as PyOpenGL returns
-them: a numpy scalar for one value, an array for several, a 4x4 array for matrices (element
-[i][j] is column i, row j, i.e. GL's column-major memory).
+points, in a ``QUERIES`` dict of the same shape, and is merged in at the end of this module.
+Results come back as PyOpenGL returns them: a numpy scalar for one value, an array for several,
+a 4x4 array for matrices (element [i][j] is column i, row j, i.e. GL's column-major memory).
 """
 
 from __future__ import annotations
