@@ -1,7 +1,9 @@
 """``python -m compat_tests._mesa_runner OUTPUT``: run scenes on Mesa through OSMesa.
 
 Reads a request from stdin, ``{"scenes": [{"name", "module", "width", "height"}, ...]}``, runs
-each scene on its own fresh OSMesa context (RGBA, 24-bit depth, an unsigned-byte color buffer)
+each scene on its own fresh OSMesa context (RGBA, 24-bit depth, 8-bit stencil, a 16-bit
+accumulation buffer, an unsigned-byte color buffer: the buffers a fixedgl context has, and what a
+GLUT window asking for GLUT_DEPTH | GLUT_STENCIL | GLUT_ACCUM gets)
 and writes ``{"info": {...}, "outcomes": {name: {"value", "error"}}}`` to OUTPUT (a file, so
 that anything Mesa or PyOpenGL prints cannot corrupt it).
 
@@ -24,6 +26,8 @@ from typing import Any
 
 from compat_tests.mesa import SCENES, MesaUnavailable, Outcome, run_scene
 
+DEPTH_BITS, STENCIL_BITS, ACCUM_BITS = 24, 8, 16
+
 
 def _load_gl() -> tuple[Any, Any]:
     """Import ``OpenGL.GL`` and ``OpenGL.osmesa`` with the OSMesa platform and checking off."""
@@ -40,7 +44,7 @@ def _load_gl() -> tuple[Any, Any]:
 @contextmanager
 def osmesa_context(GL: Any, osmesa: Any, width: int, height: int) -> Iterator[None]:
     """A fresh OSMesa context, current for the duration of the block, then destroyed."""
-    context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 0, 0, None)
+    context = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, DEPTH_BITS, STENCIL_BITS, ACCUM_BITS, None)
     if not context:
         raise MesaUnavailable("OSMesaCreateContextExt failed")
     try:
