@@ -15,6 +15,7 @@ MODULES = (
     "compat_tests.scenes.attrib",
     "compat_tests.scenes.feedback",
     "compat_tests.scenes.selection",
+    "compat_tests.scenes.implementation",
 )
 
 

@@ -130,6 +130,8 @@ GROUPS: dict[int, AttribGroup] = {
     gl.GL_POINT_BIT: _with_enables(frozenset({gl.GL_POINT_SMOOTH}), *_set_attrs("point")),
     gl.GL_LINE_BIT: _with_enables(frozenset({gl.GL_LINE_SMOOTH, gl.GL_LINE_STIPPLE}), *_set_attrs("line")),
     gl.GL_TEXTURE_BIT: _with_enables(TEXTURE_CAPABILITIES, _save_texturing, _restore_texturing),
+    gl.GL_LIST_BIT: AttribGroup(lambda ctx: ctx.lists.base,
+                                lambda ctx, base: setattr(ctx.lists, "base", base)),
 }
 
 

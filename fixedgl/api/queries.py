@@ -27,9 +27,11 @@ from fixedgl.raster.state import (
     COLOR_BITS,
     DEPTH_BITS,
     LINE_WIDTH_RANGE,
+    MAX_ELEMENTS,
     MAX_TEXTURE_SIZE,
     POINT_SIZE_RANGE,
     SIZE_GRANULARITY,
+    SUBPIXEL_BITS,
     TARGET_BINDINGS,
 )
 from fixedgl.state import (
@@ -152,6 +154,17 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     gl.GL_DEPTH_BITS: (lambda c: DEPTH_BITS, "exact"),
     gl.GL_STENCIL_BITS: (lambda c: 0, "exact"),
     gl.GL_DOUBLEBUFFER: (lambda c: False, "exact"),
+    gl.GL_RGBA_MODE: (lambda c: True, "exact"),
+    gl.GL_INDEX_MODE: (lambda c: False, "exact"),
+    gl.GL_STEREO: (lambda c: False, "exact"),
+    gl.GL_INDEX_BITS: (lambda c: 0, "exact"),
+    gl.GL_SUBPIXEL_BITS: (lambda c: SUBPIXEL_BITS, "exact"),
+    gl.GL_SMOOTH_POINT_SIZE_RANGE: (lambda c: POINT_SIZE_RANGE, "rounded"),
+    gl.GL_SMOOTH_POINT_SIZE_GRANULARITY: (lambda c: SIZE_GRANULARITY, "rounded"),
+    gl.GL_SMOOTH_LINE_WIDTH_RANGE: (lambda c: LINE_WIDTH_RANGE, "rounded"),
+    gl.GL_SMOOTH_LINE_WIDTH_GRANULARITY: (lambda c: SIZE_GRANULARITY, "rounded"),
+    gl.GL_MAX_ELEMENTS_VERTICES: (lambda c: MAX_ELEMENTS, "exact"),
+    gl.GL_MAX_ELEMENTS_INDICES: (lambda c: MAX_ELEMENTS, "exact"),
 } | {cap: ((lambda c, cap=cap: c.enabled[cap]), "exact") for cap in CAPABILITIES}
 
 # The areas' own tables (each a dict pname -> (reader, integer rule), like the one above).

@@ -20,6 +20,8 @@ MAX_TEXTURE_LEVELS = 15  # log2(16384) + 1
 POINT_SIZE_RANGE = (1.0, 255.0)
 LINE_WIDTH_RANGE = (1.0, 255.0)
 SIZE_GRANULARITY = 0.1
+SUBPIXEL_BITS = 8  # llvmpipe snaps window coordinates to 1/256 pixel
+MAX_ELEMENTS = 3000  # GL_MAX_ELEMENTS_VERTICES/INDICES: a hint for glDrawRangeElements, Mesa's value
 
 
 @dataclass(frozen=True)
