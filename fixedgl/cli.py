@@ -54,6 +54,14 @@ def _run(args: argparse.Namespace) -> int:
     return result.status
 
 
+def _compare(args: argparse.Namespace) -> int:
+    from fixedgl.porting.compare import compare_program, split_options
+
+    program_args, out, frame_count, calls, timeout = split_options(args.arguments)
+    return compare_program(args.program, program_args, out=out, frames=frame_count, calls=calls,
+                           timeout=timeout)
+
+
 def _stability(args: argparse.Namespace) -> int:
     from fixedgl.stability.catalogue import CASES
     from fixedgl.stability.growth import report
@@ -103,6 +111,19 @@ def main(argv: list[str] | None = None) -> int:
     run.add_argument("program")
     run.add_argument("arguments", nargs=argparse.REMAINDER)
     run.set_defaults(run=_run)
+    compare = commands.add_parser(
+        "compare", help="run a legacy PyOpenGL/GLUT program on fixedgl and on real Mesa + freeglut "
+                        "(Xvfb); write both frames and their difference, print pixel statistics",
+        description="Run PROGRAM unmodified on fixedgl (headless) and on real Mesa + freeglut under "
+                    "Xvfb. Options after the program: --frames N (compare the N-th finished frame, "
+                    "default 1), --out DIR (default fixedgl-compare-PROGRAM: mesa.png, fixedgl.png, "
+                    "diff.png, side_by_side.png, stats.json), --calls (list the GL/GLU/GLUT calls the "
+                    "program made that fixedgl does not provide, with counts), --timeout S (Mesa side, "
+                    "default 120); other arguments go to the program. Exit status 0 match, 1 the "
+                    "frames differ, 2 cannot run (no Xvfb/Mesa), 3 a side failed.")
+    compare.add_argument("program")
+    compare.add_argument("arguments", nargs=argparse.REMAINDER)
+    compare.set_defaults(run=_compare)
     stability = commands.add_parser(
         "stability", help="error growth against world offset, exponent and normal length; the contract "
                           "over the degenerate-case catalogue")

@@ -1,0 +1,183 @@
+"""Run a legacy PyOpenGL/GLUT program on real Mesa + freeglut and save one of its frames.
+
+Run as a script, by path, with DISPLAY set (Xvfb), by real PyOpenGL (fixedgl is not imported)::
+
+    python mesa_frame.py [--frames N] [--report REPORT.json] [--calls] PROGRAM.py OUT.png [ARGS...]
+
+The program runs unmodified, with ``ARGS`` as its arguments. ``glutSwapBuffers``, ``glFlush`` and
+``glFinish`` are wrapped: the N-th finished frame (fixedgl's rule: a swap always finishes one, a
+flush or finish only in a single-buffered window) is read with glReadPixels (the back buffer
+before a swap, the front one after a flush), written to OUT.png, and the process leaves at once
+(freeglut's loop would keep going). With ``--calls`` every ``OpenGL.GL``, ``OpenGL.GLU`` and
+``OpenGL.GLUT`` function is wrapped to count the program's calls by name, up to that frame.
+
+REPORT.json says how it went: ``status`` ("frame", "no frame", "raised", "exited",
+"environment"), ``reason`` (for a failure), ``frames`` (finished), ``size`` and ``calls``
+({"GL": {name: count}, "GLU": ..., "GLUT": ...}). Exit status 0 with a frame, 1 otherwise.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import runpy
+import sys
+import traceback
+from collections import Counter
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+# Library -> the prefix of its function names (GL's "gl" names exclude GLU's and GLUT's).
+PREFIXES = {"GL": "gl", "GLU": "glu", "GLUT": "glut"}
+
+
+def library_of(name: str) -> str | None:
+    """"GL", "GLU" or "GLUT" for a function name of that library (glFoo, gluFoo, glutFoo), else None."""
+    for library, prefix in sorted(PREFIXES.items(), key=lambda item: -len(item[1])):
+        rest = name[len(prefix):]
+        if name.startswith(prefix) and rest[:1].isupper():
+            return library
+    return None
+
+
+class _Run:
+    def __init__(self, report: Path | None, wanted: int) -> None:
+        self.report_path = report
+        self.wanted = wanted
+        self.finished = 0
+        self.size: list[int] = []
+        self.calls: dict[str, Counter[str]] = {library: Counter() for library in PREFIXES}
+
+    def report(self, status: str, reason: str = "") -> None:
+        if self.report_path is None:
+            return
+        data = {"status": status, "reason": reason, "frames": self.finished, "size": self.size,
+                "calls": {library: dict(counts) for library, counts in self.calls.items()}}
+        self.report_path.write_text(json.dumps(data, indent=1))
+
+
+def _environment(run: _Run) -> tuple[Any, Any] | None:
+    """PyOpenGL's GL and GLUT modules on this display, or None (reported) when they cannot work."""
+    try:
+        import OpenGL
+
+        OpenGL.ERROR_CHECKING = False  # as a program would see it; errors do not matter here
+        from OpenGL import GL, GLU, GLUT  # noqa: F401 - GLU imported so that --calls can wrap it
+    except Exception as error:  # noqa: BLE001 - any import failure means no Mesa to compare with
+        run.report("environment", f"real PyOpenGL/Mesa cannot be loaded: {type(error).__name__}: {error}")
+        return None
+    if not bool(GLUT.glutInit):
+        run.report("environment", "freeglut is missing (apt-get install -y freeglut3-dev)")
+        return None
+    return GL, GLUT
+
+
+def _capture_frames(run: _Run, out: Path, GL: Any, GLUT: Any) -> None:
+    import numpy as np
+    from PIL import Image
+
+    real_swap, real_flush, real_finish = GLUT.glutSwapBuffers, GL.glFlush, GL.glFinish
+    # Taken now, before --calls wraps the modules' functions: reading the frame is not the program's call.
+    glut_get, glut_get_window, get_integer = GLUT.glutGet, GLUT.glutGetWindow, GL.glGetIntegerv
+    read_buffer_of, pixel_store, read_pixels = GL.glReadBuffer, GL.glPixelStorei, GL.glReadPixels
+
+    def single_buffered() -> bool:
+        return glut_get_window() == 0 or not glut_get(GLUT.GLUT_WINDOW_DOUBLEBUFFER)
+
+    def capture(read_buffer: int) -> None:
+        run.finished += 1
+        if run.finished < run.wanted:
+            return
+        viewport = get_integer(GL.GL_VIEWPORT)
+        width = glut_get(GLUT.GLUT_WINDOW_WIDTH) or int(viewport[2])
+        height = glut_get(GLUT.GLUT_WINDOW_HEIGHT) or int(viewport[3])
+        read_buffer_of(read_buffer)
+        pixel_store(GL.GL_PACK_ALIGNMENT, 1)
+        data = read_pixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        pixels = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 4)[::-1]
+        Image.fromarray(pixels).save(out)
+        run.size = [width, height]
+        run.report("frame")
+        sys.stdout.flush()
+        os._exit(0)
+
+    def swap() -> None:
+        capture(GL.GL_BACK)
+        real_swap()
+
+    def flush() -> None:
+        real_flush()
+        if single_buffered():
+            capture(GL.GL_FRONT)
+
+    def finish() -> None:
+        real_finish()
+        if single_buffered():
+            capture(GL.GL_FRONT)
+
+    GLUT.glutSwapBuffers, GL.glFlush, GL.glFinish = swap, flush, finish
+
+
+def _count_calls(run: _Run) -> None:
+    """Wrap every function of OpenGL.GL/GLU/GLUT to count its calls (names the program imports later)."""
+    import OpenGL.GL
+    import OpenGL.GLU
+    import OpenGL.GLUT
+
+    for library, module in (("GL", OpenGL.GL), ("GLU", OpenGL.GLU), ("GLUT", OpenGL.GLUT)):
+        for name in dir(module):
+            function = getattr(module, name, None)
+            # PyOpenGL's functions of a library that is not there are false; a program may test that.
+            if library_of(name) == library and callable(function) and not isinstance(function, type) \
+                    and bool(function):
+                setattr(module, name, _counting(function, name, run.calls[library]))
+
+
+def _counting(function: Callable[..., Any], name: str, counts: Counter[str]) -> Callable[..., Any]:
+    def counted(*args: Any, **kwargs: Any) -> Any:
+        counts[name] += 1
+        return function(*args, **kwargs)
+
+    counted.__name__ = counted.__qualname__ = name
+    counted.__doc__ = getattr(function, "__doc__", None)
+    counted.__wrapped__ = function  # type: ignore[attr-defined]
+    return counted
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="mesa_frame.py", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--frames", type=int, default=1)
+    parser.add_argument("--report", type=Path)
+    parser.add_argument("--calls", action="store_true")
+    parser.add_argument("program", type=Path)
+    parser.add_argument("out", type=Path)
+    parser.add_argument("arguments", nargs=argparse.REMAINDER)
+    args = parser.parse_args(argv)
+    run = _Run(args.report, max(args.frames, 1))
+    modules = _environment(run)
+    if modules is None:
+        return 1
+    _capture_frames(run, args.out, *modules)
+    if args.calls:
+        _count_calls(run)
+    sys.argv = [str(args.program), *args.arguments]
+    sys.path[0] = str(args.program.resolve().parent)  # as when the program is run itself
+    try:
+        runpy.run_path(str(args.program), run_name="__main__")
+    except SystemExit as exit_request:
+        if exit_request.code not in (None, 0):
+            run.report("exited", f"{args.program.name} exited with status {exit_request.code} "
+                                 f"after {run.finished} of {run.wanted} frames")
+            return 1
+    except BaseException as error:  # noqa: BLE001 - the program's failure is the report
+        text = "".join(traceback.format_exception(type(error), error, error.__traceback__))
+        run.report("raised", f"{text}\n{args.program.name} raised {type(error).__name__}: {error}")
+        return 1
+    run.report("no frame", f"{args.program.name} ended after {run.finished} of {run.wanted} frames")
+    return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
