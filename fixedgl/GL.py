@@ -8,17 +8,29 @@ this namespace is their union, one line per area.
 from fixedgl.constants import *
 from fixedgl.api.arrays import *
 from fixedgl.api.attrib import *
+from fixedgl.api.buffers import *
+from fixedgl.api.client_attrib import *
 from fixedgl.api.current import *
 from fixedgl.api.enable import *
+from fixedgl.api.evaluators import *
 from fixedgl.api.framebuffer import *
 from fixedgl.api.immediate import *
 from fixedgl.api.lighting import *
 from fixedgl.api.lists import *
 from fixedgl.api.matrix import *
+from fixedgl.api.occlusion import *
+from fixedgl.api.pyopengl_names import *
 from fixedgl.api.queries import *
 from fixedgl.api.render_mode import *
 from fixedgl.api.strings import *
 from fixedgl.api.textures import *
+from fixedgl.api.texture_images import *
+from fixedgl.api.multitexture import *
+from fixedgl.api.texgen import *
 from fixedgl.api.viewport import *
 from fixedgl.errors import GLError
 from fixedgl.extensions import *
+from fixedgl.pyopengl import modules as _pyopengl_modules
+
+# A package, so that PyOpenGL's fixedgl.GL.ARB.*, .EXT.*, .VERSION.* modules import (_pyopengl_modules).
+__path__: list[str] = []
