@@ -4,6 +4,7 @@ failures it reports without Mesa, and one end-to-end run against real Mesa under
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -137,3 +138,15 @@ def test_hello_matches_mesa_end_to_end(tmp_path: Path) -> None:
     from PIL import Image
 
     assert Image.open(tmp_path / "mesa.png").size == (250, 250)
+
+
+def test_without_mesa_it_says_so(tmp_path: Path) -> None:
+    """A PyOpenGL that cannot load (as without libGL) stops the Mesa side with a clear message."""
+    fake = tmp_path / "site" / "OpenGL"
+    fake.mkdir(parents=True)
+    (fake / "__init__.py").write_text("raise ImportError('libGL.so.1: cannot open shared object file')\n")
+    env = {**os.environ, "PYTHONPATH": str(tmp_path / "site")}
+    command = [sys.executable, "-m", "fixedgl", "compare", str(HELLO), "--out", str(tmp_path / "out")]
+    result = subprocess.run(command, capture_output=True, text=True, cwd=ROOT, timeout=300, env=env)
+    assert result.returncode == compare.CANNOT_RUN, result.stdout + result.stderr
+    assert "real PyOpenGL/Mesa cannot be loaded: ImportError: libGL.so.1" in result.stderr
