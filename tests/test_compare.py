@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fixedgl.porting import compare, frame_diff
+from fixedgl.porting import compare, frame_diff, namespaces
 from fixedgl.porting.mesa_frame import library_of
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -105,6 +105,14 @@ def test_library_of_names() -> None:
         == ["GL", "GLU", "GLUT", None, None, None]
 
 
+def test_names_are_looked_up_in_fixedgl_and_the_import_hook() -> None:
+    found = namespaces.provided({"OpenGL.GL": ["glBegin", "glVertex3f", "glNoSuchFunction"],
+                                 "OpenGL.GLUT": ["glutInit"], "OpenGL.GL.NOSUCH.module": ["glFoo"]})
+    assert found == {"OpenGL.GL": {"glBegin", "glVertex3f"}, "OpenGL.GLUT": {"glutInit"},
+                     "OpenGL.GL.NOSUCH.module": set()}
+    assert namespaces.missing({"OpenGL.GLU": ["gluSphere", "gluNoSuch"]}) == {"OpenGL.GLU": {"gluNoSuch"}}
+
+
 def test_options_among_the_program_arguments() -> None:
     words = ["--frames", "2", "-v", "--calls", "--out=dir", "--timeout", "5", "size"]
     assert compare.split_options(words) == (["-v", "size"], "dir", 2, True, 5.0)
@@ -135,6 +143,12 @@ def test_hello_matches_mesa_end_to_end(tmp_path: Path) -> None:
     assert stats["drawn"] == 125 * 125  # the white quad of hello.c: a quarter of the 250 x 250 window
     assert "frames match" in result.stdout
     assert "calls on Mesa up to the frame" in result.stdout
+    calls = json.loads((tmp_path / "calls.json").read_text())
+    # hello.py's own calls (frame read-back is not counted): four vertices, one quad, one flush.
+    assert calls["OpenGL.GL"]["glVertex3f"] == [4, True]
+    assert calls["OpenGL.GL"]["glBegin"] == calls["OpenGL.GL"]["glFlush"] == [1, True]
+    assert calls["OpenGL.GLUT"]["glutCreateWindow"] == [1, True]
+    assert "glReadPixels" not in calls["OpenGL.GL"] and "OpenGL.GLU" not in calls
     from PIL import Image
 
     assert Image.open(tmp_path / "mesa.png").size == (250, 250)

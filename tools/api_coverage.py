@@ -120,9 +120,9 @@ def main(argv: list[str] | None = None) -> int:
 
     names: dict[str, set[str]] = {}
     for _, library, group in groups:
-        names.setdefault(library, set()).update(group)
+        names.setdefault(f"OpenGL.{library}", set()).update(group)
     have = provided(names)
-    rows = coverage(groups, lambda library, name: name in have[library])
+    rows = coverage(groups, lambda library, name: name in have[f"OpenGL.{library}"])
     print(f"fixedgl against PyOpenGL {OpenGL.__version__}'s name lists (each name counted once, in the "
           "first version listing it)\n")
     print(table(rows, args.markdown))

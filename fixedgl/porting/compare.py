@@ -114,25 +114,29 @@ def write_comparison(mesa: np.ndarray, ours: np.ndarray, out: Path) -> frame_dif
     return comparison
 
 
-def _report_calls(mesa: MesaRun) -> None:
+def _report_calls(mesa: MesaRun, out: Path) -> None:
+    """Print the program's calls on Mesa that fixedgl lacks (count, PyOpenGL module, name); write
+    every call to ``out``/calls.json as {module: {name: [count, provided by fixedgl]}}."""
     counts = mesa.calls
     if not any(counts.values()):
         print("calls: none counted on Mesa" + ("" if mesa.ok else " (the Mesa side did not run the program)"))
         return
-    lacking = namespaces.missing({library: counts.get(library, {}) for library in namespaces.LIBRARIES})
+    lacking = namespaces.missing(counts)
+    (out / "calls.json").write_text(json.dumps(
+        {module: {name: [count, name not in lacking[module]] for name, count in sorted(names.items())}
+         for module, names in sorted(counts.items())}, indent=1))
     distinct = sum(len(names) for names in counts.values())
     total = sum(sum(names.values()) for names in counts.values())
     print(f"calls on Mesa up to the frame: {total:,} to {distinct} GL/GLU/GLUT functions")
-    rows = sorted(((counts[library][name], library, name)
-                   for library, names in lacking.items() for name in names),
-                  key=lambda row: (-row[0], row[2]))
+    rows = sorted(((counts[module][name], module, name) for module, names in lacking.items()
+                   for name in names), key=lambda row: (-row[0], *row[1:]))
     if not rows:
         print("fixedgl provides every one of them")
         return
-    print(f"fixedgl does not provide {len(rows)} of them (calls, library, name):")
-    width = len(f"{rows[0][0]:,}")
-    for count, library, name in rows:
-        print(f"  {count:>{width},}  {library:<4} {name}")
+    print(f"fixedgl does not provide {len(rows)} of them (calls, module, name):")
+    count_width, module_width = len(f"{rows[0][0]:,}"), max(len(row[1]) for row in rows)
+    for count, module, name in rows:
+        print(f"  {count:>{count_width},}  {module:<{module_width}}  {name}")
 
 
 def compare_program(program: str, args: list[str], out: str | None = None, frames: int = 1,
@@ -148,7 +152,7 @@ def compare_program(program: str, args: list[str], out: str | None = None, frame
     directory = Path(out) if out else Path(f"fixedgl-compare-{path.stem}")
     directory.mkdir(parents=True, exist_ok=True)
     mesa_png, ours_png = directory / "mesa.png", directory / "fixedgl.png"
-    for stale in ("mesa.png", "fixedgl.png", "diff.png", "side_by_side.png", "stats.json"):
+    for stale in ("mesa.png", "fixedgl.png", "diff.png", "side_by_side.png", "stats.json", "calls.json"):
         (directory / stale).unlink(missing_ok=True)
     with tempfile.TemporaryDirectory(prefix="fixedgl-mesa-") as scratch:
         report = Path(scratch) / "report.json"
@@ -161,7 +165,7 @@ def compare_program(program: str, args: list[str], out: str | None = None, frame
         mesa = _finish_mesa(process, report, timeout)
     print(f"{path.name}, frame {frames}: Mesa + freeglut (Xvfb) against fixedgl; files in {directory}")
     if calls:
-        _report_calls(mesa)
+        _report_calls(mesa, directory)
     failures = []
     if not mesa.ok:
         failures.append(f"Mesa side failed ({mesa.status}): {mesa.reason}")

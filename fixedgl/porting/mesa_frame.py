@@ -8,19 +8,25 @@ The program runs unmodified, with ``ARGS`` as its arguments. ``glutSwapBuffers``
 ``glFinish`` are wrapped: the N-th finished frame (fixedgl's rule: a swap always finishes one, a
 flush or finish only in a single-buffered window) is read with glReadPixels (the back buffer
 before a swap, the front one after a flush), written to OUT.png, and the process leaves at once
-(freeglut's loop would keep going). With ``--calls`` every ``OpenGL.GL``, ``OpenGL.GLU`` and
-``OpenGL.GLUT`` function is wrapped to count the program's calls by name, up to that frame.
+(freeglut's loop would keep going). With ``--calls`` every function of ``OpenGL.GL``, ``OpenGL.GLU``,
+``OpenGL.GLUT`` and of PyOpenGL's extension and version modules (``OpenGL.GL.ARB.multitexture``,
+``OpenGL.GL.VERSION.GL_1_5``, loaded now or by the program) is wrapped to count the program's
+calls by module and name, up to that frame.
 
 REPORT.json says how it went: ``status`` ("frame", "no frame", "raised", "exited",
 "environment"), ``reason`` (for a failure), ``frames`` (finished), ``size`` and ``calls``
-({"GL": {name: count}, "GLU": ..., "GLUT": ...}). Exit status 0 with a frame, 1 otherwise.
+({"OpenGL.GL": {name: count}, "OpenGL.GL.ARB.multitexture": ..., ...}). Exit status 0 with a
+frame, 1 otherwise.
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.abc
+import importlib.machinery
 import json
 import os
+import re
 import runpy
 import sys
 import traceback
@@ -31,6 +37,8 @@ from typing import Any
 
 # Library -> the prefix of its function names (GL's "gl" names exclude GLU's and GLUT's).
 PREFIXES = {"GL": "gl", "GLU": "glu", "GLUT": "glut"}
+# The PyOpenGL modules whose calls --calls counts: the libraries and GL's extension/version modules.
+COUNTED_MODULES = re.compile(r"OpenGL\.(GLUT|GLU|GL)(\.[A-Z][A-Z0-9_]*\.\w+)?")
 
 
 def library_of(name: str) -> str | None:
@@ -48,13 +56,13 @@ class _Run:
         self.wanted = wanted
         self.finished = 0
         self.size: list[int] = []
-        self.calls: dict[str, Counter[str]] = {library: Counter() for library in PREFIXES}
+        self.calls: dict[str, Counter[str]] = {}
 
     def report(self, status: str, reason: str = "") -> None:
         if self.report_path is None:
             return
         data = {"status": status, "reason": reason, "frames": self.finished, "size": self.size,
-                "calls": {library: dict(counts) for library, counts in self.calls.items()}}
+                "calls": {module: dict(counts) for module, counts in self.calls.items() if counts}}
         self.report_path.write_text(json.dumps(data, indent=1))
 
 
@@ -121,29 +129,66 @@ def _capture_frames(run: _Run, out: Path, GL: Any, GLUT: Any) -> None:
 
 
 def _count_calls(run: _Run) -> None:
-    """Wrap every function of OpenGL.GL/GLU/GLUT to count its calls (names the program imports later)."""
-    import OpenGL.GL
-    import OpenGL.GLU
-    import OpenGL.GLUT
-
-    for library, module in (("GL", OpenGL.GL), ("GLU", OpenGL.GLU), ("GLUT", OpenGL.GLUT)):
-        for name in dir(module):
-            function = getattr(module, name, None)
-            # PyOpenGL's functions of a library that is not there are false; a program may test that.
-            if library_of(name) == library and callable(function) and not isinstance(function, type) \
-                    and bool(function):
-                setattr(module, name, _counting(function, name, run.calls[library]))
+    """Wrap every function of the counted PyOpenGL modules loaded now, and of those loaded later."""
+    for name, module in list(sys.modules.items()):
+        if module is not None and COUNTED_MODULES.fullmatch(name):
+            _count_module_calls(module, run)
+    sys.meta_path.insert(0, _CountingFinder(run))
 
 
-def _counting(function: Callable[..., Any], name: str, counts: Counter[str]) -> Callable[..., Any]:
-    def counted(*args: Any, **kwargs: Any) -> Any:
-        counts[name] += 1
-        return function(*args, **kwargs)
+def _count_module_calls(module: Any, run: _Run) -> None:
+    library = COUNTED_MODULES.fullmatch(module.__name__).group(1)
+    counts = run.calls.setdefault(module.__name__, Counter())
+    for name in dir(module):
+        function = getattr(module, name, None)
+        if library_of(name) == library and callable(function) and not isinstance(function, type):
+            setattr(module, name, _Counted(function, name, counts))
 
-    counted.__name__ = counted.__qualname__ = name
-    counted.__doc__ = getattr(function, "__doc__", None)
-    counted.__wrapped__ = function  # type: ignore[attr-defined]
-    return counted
+
+class _CountingFinder(importlib.abc.MetaPathFinder):
+    """Finds a counted module as the other finders would, and counts its calls once it is loaded."""
+
+    def __init__(self, run: _Run) -> None:
+        self.run = run
+
+    def find_spec(self, fullname: str, path: Any,
+                  target: Any = None) -> importlib.machinery.ModuleSpec | None:
+        if not COUNTED_MODULES.fullmatch(fullname):
+            return None
+        spec = importlib.machinery.PathFinder.find_spec(fullname, path, target)
+        if spec is None or spec.loader is None:
+            return spec
+        loader, run = spec.loader, self.run
+
+        class CountingLoader(importlib.abc.Loader):
+            def create_module(self, spec: importlib.machinery.ModuleSpec) -> Any:
+                return loader.create_module(spec)
+
+            def exec_module(self, module: Any) -> None:
+                loader.exec_module(module)
+                _count_module_calls(module, run)
+
+        spec.loader = CountingLoader()
+        return spec
+
+
+class _Counted:
+    """A PyOpenGL function that counts its calls; as true or false as the function (an extension's
+    function is false until a context has it, and programs test that)."""
+
+    def __init__(self, function: Callable[..., Any], name: str, counts: Counter[str]) -> None:
+        self.__wrapped__, self.__name__, self.__doc__ = function, name, getattr(function, "__doc__", None)
+        self._counts = counts
+
+    def __call__(self, *args: Any, **kwargs: Any) -> Any:
+        self._counts[self.__name__] += 1
+        return self.__wrapped__(*args, **kwargs)
+
+    def __bool__(self) -> bool:
+        return bool(self.__wrapped__)
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.__wrapped__, name)
 
 
 def main(argv: list[str] | None = None) -> int:
