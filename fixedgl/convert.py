@@ -6,6 +6,7 @@ PyOpenGL accepts scalars, tuples, lists and numpy arrays; so does fixedgl. A mal
 
 from __future__ import annotations
 
+import ctypes
 from collections.abc import Iterable
 from typing import Any
 
@@ -19,10 +20,18 @@ SIGNED_BITS = {"b": 8, "s": 16, "i": 32}
 UNSIGNED_BITS = {"ub": 8, "us": 16, "ui": 32}
 
 
-def numeric_array(call: str, value: Any, expected: str = "numbers") -> np.ndarray:
-    """``value`` as a float64 array, or a TypeError naming ``call`` if it is not made of numbers."""
+def numeric_array(call: str, value: Any, expected: str = "numbers", count: int | None = None) -> np.ndarray:
+    """``value`` as a float64 array, or a TypeError naming ``call`` if it is not made of numbers.
+
+    Sequences, numpy arrays, ctypes arrays and scalars, ``array.array`` are read whole; a ctypes
+    pointer (``POINTER(GLfloat)``), as C reads it, for the ``count`` values the call takes.
+    """
     if isinstance(value, (str, bytes, bytearray)):
         raise TypeError(f"{call}: expected {expected}, got {value!r}")
+    if isinstance(value, ctypes._Pointer) and count is not None:
+        if not value:
+            raise ValueError(f"{call}: expected {expected}, got a NULL pointer")
+        return np.ctypeslib.as_array(value, shape=(count,)).astype(np.float64)
     try:
         array = np.asarray(value)
         if array.dtype.kind not in "biuf":  # strings, None, objects: not numbers
@@ -53,7 +62,7 @@ def vector(call: str, value: Any, count: int) -> tuple[float, ...]:
     As in C, where a pointer is read for as many values as the parameter has, longer sequences are
     accepted and only the first ``count`` values are read; shorter ones are an error.
     """
-    array = numeric_array(call, value, f"{count} numbers").reshape(-1)
+    array = numeric_array(call, value, f"{count} numbers", count).reshape(-1)
     if array.size < count:
         raise ValueError(f"{call}: expected {count} value{'s' * (count > 1)}, got {array.size}")
     return tuple(float(v) for v in array[:count])
@@ -61,7 +70,7 @@ def vector(call: str, value: Any, count: int) -> tuple[float, ...]:
 
 def matrix(call: str, value: Any) -> np.ndarray:
     """A 4x4 matrix from 16 numbers in GL's column-major order, as a row-major float64 array."""
-    array = numeric_array(call, value, "16 numbers").reshape(-1)
+    array = numeric_array(call, value, "16 numbers", 16).reshape(-1)
     if array.size != 16:
         raise ValueError(f"{call}: expected 16 values (a 4x4 matrix), got {array.size}")
     return array.reshape(4, 4).T.copy()
@@ -132,3 +141,9 @@ def float_to_int_rounded(values: Any) -> np.ndarray:
     """Round half away from zero (Mesa's IROUND)."""
     v = _as_gl_float(values)
     return _to_int32(np.where(v >= 0, v + 0.5, v - 0.5))
+
+
+def unsigned_to_int_saturated(values: Any) -> np.ndarray:
+    """GLuint state (stencil masks) as integers: values above the largest int read as it (Mesa's
+    TYPE_UINT conversion)."""
+    return np.minimum(np.trunc(np.asarray(values, dtype=np.float64)), INT32_MAX).astype(np.int32)

@@ -1,9 +1,16 @@
-"""Make ``import OpenGL.GL`` (and GLU, GLUT, ``OpenGL.error``) load fixedgl, for legacy programs
-run unmodified by ``python -m fixedgl run``.
+"""Make ``import OpenGL.GL`` (and the rest of PyOpenGL's module surface) load fixedgl, for legacy
+programs run unmodified by ``python -m fixedgl run``.
 
-A finder on ``sys.meta_path`` answers for the ``OpenGL`` package and its modules. Names fixedgl
-does not provide raise an AttributeError that says so (a missing ``OpenGL.X`` module raises an
-ImportError that says so), so a program stops with a message naming what it needed.
+A finder on ``sys.meta_path`` answers for the ``OpenGL`` package and its modules (:data:`MODULES`,
+and ``OpenGL.GL.<VENDOR>.<name>`` / ``OpenGL.GL.VERSION.GL_x_y`` from :mod:`fixedgl.pyopengl.modules`).
+Every import style works: ``from OpenGL import GL, GLU, GLUT``, ``import OpenGL.GL as gl``,
+``from OpenGL.GL import *``. The ``OpenGL`` package carries PyOpenGL's configuration flags with
+their defaults (and ``PYOPENGL_<FLAG>`` environment variables, as PyOpenGL reads them);
+``ERROR_CHECKING`` is fixedgl's own flag, the others are accepted and have no effect.
+
+Names fixedgl does not provide raise an AttributeError that says so, and a module it does not
+provide raises an ImportError that says what it covers, so a program stops with a message
+naming what it needed. PyOpenGL itself is never imported while the hook is installed.
 """
 
 from __future__ import annotations
@@ -11,19 +18,62 @@ from __future__ import annotations
 import importlib
 import importlib.abc
 import importlib.machinery
+import os
 import sys
 import types
 from typing import Any
 
 import fixedgl
 
+# The PyOpenGL release whose module surface fixedgl mirrors (3.1's; 4.0 keeps it).
+PYOPENGL_VERSION = "3.1.7"
+
+# PyOpenGL's configuration flags (3.1 and 4.0) and their defaults.
+FLAGS: dict[str, bool] = {
+    "ERROR_CHECKING": True, "ERROR_LOGGING": False, "ERROR_ON_COPY": False, "ARRAY_SIZE_CHECKING": True,
+    "STORE_POINTERS": True, "WARN_ON_FORMAT_UNAVAILABLE": False, "FORWARD_COMPATIBLE_ONLY": False,
+    "SIZE_1_ARRAY_UNPACK": True, "USE_ACCELERATE": True, "CONTEXT_CHECKING": False,
+    "ERROR_DEBUG_OUTPUT": True, "FULL_LOGGING": False, "ALLOW_NUMPY_SCALARS": False,
+    "UNSIGNED_BYTE_IMAGES_AS_STRING": True, "MODULE_ANNOTATIONS": False, "TYPE_ANNOTATIONS": False,
+}
+
 # OpenGL module name -> the fixedgl module that stands in for it.
 MODULES = {
     "OpenGL.GL": "fixedgl.GL",
     "OpenGL.GLU": "fixedgl.GLU",
     "OpenGL.GLUT": "fixedgl.GLUT",
-    "OpenGL.error": "fixedgl.errors",
+    "OpenGL.GLUT.freeglut": "fixedgl.GLUT",
+    "OpenGL.error": "fixedgl.pyopengl.error",
+    "OpenGL.constants": "fixedgl.pyopengl.constants",
+    "OpenGL._bytes": "fixedgl.pyopengl._bytes",
+    "OpenGL.arrays": "fixedgl.pyopengl.arrays",
+    "OpenGL.arrays.arraydatatype": "fixedgl.pyopengl.arrays.arraydatatype",
+    "OpenGL.arrays.vbo": "fixedgl.pyopengl.arrays.vbo",
+    "OpenGL.extensions": "fixedgl.pyopengl.extensions",
 }
+# PyOpenGL modules fixedgl deliberately has no stand-in for, and why.
+NOT_PROVIDED = {
+    "OpenGL.GL.shaders": "GLSL shaders are not part of fixedgl, which implements the fixed-function "
+                         "pipeline (GL 1.0-1.5)",
+    "OpenGL.GL.framebufferobjects": "framebuffer objects (GL 3.0) are not part of fixedgl",
+}
+COVERAGE = (f"fixedgl stands in for {', '.join(sorted(MODULES))} and OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, "
+            "OpenGL.GL.MESA.*, OpenGL.GL.SGIS.*, OpenGL.GL.VERSION.GL_1_0 .. GL_2_1")
+
+
+def _flag(name: str, default: bool) -> bool:
+    """A flag as PyOpenGL reads it: ``PYOPENGL_<NAME>`` is true for "1" / "true", else false."""
+    value = os.environ.get(f"PYOPENGL_{name}")
+    return default if value is None else value.lower() in ("1", "true")
+
+
+def target(name: str) -> str | None:
+    """The fixedgl module standing in for ``OpenGL`` module ``name``, or None."""
+    if name in MODULES:
+        return MODULES[name]
+    if name.startswith("OpenGL.GL."):  # extension and version modules
+        return "fixedgl.GL." + name.removeprefix("OpenGL.GL.")
+    return None
 
 
 class Unsupported(AttributeError):
@@ -38,28 +88,48 @@ class _Proxy(types.ModuleType):
         self.__dict__.update({k: v for k, v in vars(target).items() if not k.startswith("__")})
         self.__all__ = list(getattr(target, "__all__", [k for k in vars(target) if not k.startswith("_")]))
         self._fixedgl_target = target.__name__
-        self.__path__: list[str] = []  # so ``import OpenGL.GL.x`` asks the finder, which says no
+        self.__path__: list[str] = []  # so ``import OpenGL.GL.x`` asks the finder
 
     def __getattr__(self, name: str) -> Any:
         if name.startswith("__"):
             raise AttributeError(name)
-        raise Unsupported(f"fixedgl does not provide {self.__name__}.{name} (yet)")
+        raise Unsupported(f"fixedgl does not provide {self.__name__}.{name} (yet)", name=name, obj=self)
 
 
 class _OpenGLPackage(types.ModuleType):
-    """The ``OpenGL`` package: its flags live on fixedgl so both see the same value."""
+    """The ``OpenGL`` package. ``ERROR_CHECKING`` is ``fixedgl.ERROR_CHECKING`` itself."""
+
+    @property
+    def ERROR_CHECKING(self) -> bool:  # noqa: N802 - PyOpenGL's flag
+        return bool(fixedgl.ERROR_CHECKING)
+
+    @ERROR_CHECKING.setter
+    def ERROR_CHECKING(self, value: Any) -> None:  # noqa: N802
+        fixedgl.ERROR_CHECKING = bool(value)
 
     def __getattr__(self, name: str) -> Any:
-        if name in ("ERROR_CHECKING",):
-            return getattr(fixedgl, name)
-        if name.isupper():  # PyOpenGL's other configuration flags: accepted, no effect
-            return False
-        raise Unsupported(f"fixedgl does not provide OpenGL.{name}")
+        if name.startswith("__"):
+            raise AttributeError(name)
+        # An AttributeError also makes ``from OpenGL import GL`` import the submodule.
+        raise Unsupported(f"fixedgl does not provide OpenGL.{name}; {COVERAGE}", name=name, obj=self)
 
-    def __setattr__(self, name: str, value: Any) -> None:
-        if name == "ERROR_CHECKING":
-            fixedgl.ERROR_CHECKING = bool(value)
-        super().__setattr__(name, value)
+
+def _package() -> _OpenGLPackage:
+    package = _OpenGLPackage("OpenGL", "fixedgl standing in for PyOpenGL")
+    package.__path__ = []  # a package, so that ``import OpenGL.GL`` works
+    package.__version__ = PYOPENGL_VERSION
+    for name, default in FLAGS.items():
+        if name != "ERROR_CHECKING":
+            setattr(package, name, _flag(name, default))
+    if "PYOPENGL_ERROR_CHECKING" in os.environ:
+        package.ERROR_CHECKING = _flag("ERROR_CHECKING", True)
+    return package
+
+
+def _not_provided(name: str) -> ImportError:
+    why = NOT_PROVIDED.get(name)
+    return ImportError(f"fixedgl does not provide {name}" + (f": {why}" if why else "") + f"; {COVERAGE}",
+                       name=name)
 
 
 class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
@@ -72,33 +142,43 @@ class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
     def create_module(self, spec: importlib.machinery.ModuleSpec) -> types.ModuleType:
         name = spec.name
         if name == "OpenGL":
-            package = _OpenGLPackage("OpenGL", "fixedgl standing in for PyOpenGL")
-            package.__path__ = []  # a package, so that ``import OpenGL.GL`` works
-            return package
-        target = MODULES.get(name)
-        if target is None:
-            raise ImportError(f"fixedgl does not provide {name}; it covers {', '.join(sorted(MODULES))}",
-                              name=name)
-        return _Proxy(name, importlib.import_module(target))
+            return _package()
+        module = target(name)
+        if module is None or name in NOT_PROVIDED:
+            raise _not_provided(name)
+        try:
+            return _Proxy(name, importlib.import_module(module))
+        except ImportError as error:
+            if not (error.name and module.startswith(error.name)):
+                raise  # a failure inside fixedgl, not a missing module
+            raise _not_provided(name) from None
 
     def exec_module(self, module: types.ModuleType) -> None:
-        if module.__name__ != "OpenGL":
-            setattr(sys.modules["OpenGL"], module.__name__.rpartition(".")[2], module)
+        parent, _, child = module.__name__.rpartition(".")
+        if parent:
+            setattr(sys.modules[parent], child, module)
 
 
 _finder = _Finder()
+_saved_error_checking: list[bool] = []
+
+
+def _drop_openGL_modules() -> None:  # noqa: N802
+    for name in [n for n in sys.modules if n == "OpenGL" or n.startswith("OpenGL.")]:
+        del sys.modules[name]
 
 
 def install() -> None:
     """From now on ``OpenGL`` imports load fixedgl (already imported PyOpenGL modules are dropped)."""
-    for name in [n for n in sys.modules if n == "OpenGL" or n.startswith("OpenGL.")]:
-        del sys.modules[name]
+    _drop_openGL_modules()
     if _finder not in sys.meta_path:
+        _saved_error_checking.append(fixedgl.ERROR_CHECKING)
         sys.meta_path.insert(0, _finder)
 
 
 def uninstall() -> None:
+    """``OpenGL`` is PyOpenGL again; ``fixedgl.ERROR_CHECKING`` is as it was before :func:`install`."""
     if _finder in sys.meta_path:
         sys.meta_path.remove(_finder)
-    for name in [n for n in sys.modules if n == "OpenGL" or n.startswith("OpenGL.")]:
-        del sys.modules[name]
+        fixedgl.ERROR_CHECKING = _saved_error_checking.pop()
+    _drop_openGL_modules()

@@ -17,6 +17,7 @@ from pathlib import Path
 from fixedgl import frames, pyopengl_hook
 from fixedgl.context import Context
 from fixedgl.glut.window import finishes_frame
+from fixedgl.pyopengl.error import NullFunctionError
 
 
 class StopProgram(BaseException):  # noqa: N818 - a stop signal, like SystemExit
@@ -43,7 +44,7 @@ def _save(ctx: Context, out: str) -> None:
 
 
 def _missing_name(error: BaseException) -> str | None:
-    """The GL/GLU/GLUT name behind a NameError or AttributeError, if it is one."""
+    """The GL/GLU/GLUT name behind a NameError, AttributeError or NullFunctionError, if it is one."""
     name = getattr(error, "name", None)
     if isinstance(name, str) and name.startswith(("gl", "GL", "glu", "GLU", "glut", "GLUT")):
         return name
@@ -85,7 +86,7 @@ def run_program(program: str, args: list[str], out: str | None = None, frame_cou
         if code not in (None, 0) and not captured:
             return RunResult(code if isinstance(code, int) else 1, 0,
                              f"{path.name} exited with status {code} before drawing a frame")
-    except (NameError, AttributeError) as error:
+    except (NameError, AttributeError, NullFunctionError) as error:
         name = _missing_name(error)
         if name is None:
             return RunResult(1, len(captured), _traceback(path, error))

@@ -99,3 +99,148 @@ def test_run_reports_a_program_that_never_draws(tmp_path):
     assert done.returncode == 4
     assert "['a', 'b']" in done.stdout  # the program's own arguments reach it, fixedgl's do not
     assert "finished without drawing a frame" in done.stderr
+
+
+# --- every import style, through the hook -----------------------------------------------------
+
+
+def test_from_openGL_import_modules_binds_the_modules(hook):  # noqa: N802
+    namespace: dict = {}
+    exec("from OpenGL import GL, GLU, GLUT", namespace)
+    import fixedgl.GL
+
+    assert namespace["GL"].glBegin is fixedgl.GL.glBegin
+    assert namespace["GLU"].gluPerspective is not None
+    assert namespace["GLUT"].glutInit is not None
+
+
+def test_import_as_and_single_names(hook):
+    import fixedgl.GL
+
+    namespace: dict = {}
+    exec("import OpenGL.GL as gl\nfrom OpenGL.GL import glBegin, GL_QUADS\nimport OpenGL.GLU as glu", namespace)
+    assert namespace["gl"].glEnd is fixedgl.GL.glEnd
+    assert namespace["glBegin"] is fixedgl.GL.glBegin
+    assert namespace["GL_QUADS"] == 0x0007
+    exec("import OpenGL\nimport OpenGL.GL\nx = OpenGL.GL.glVertex3f", namespace)
+    assert namespace["x"] is fixedgl.GL.glVertex3f
+
+
+def test_pyopengl_flags_have_pyopengls_defaults(hook):
+    import OpenGL
+
+    expected = {"ERROR_CHECKING": True, "ERROR_LOGGING": False, "ERROR_ON_COPY": False,
+                "ARRAY_SIZE_CHECKING": True, "STORE_POINTERS": True, "CONTEXT_CHECKING": False,
+                "FULL_LOGGING": False, "ALLOW_NUMPY_SCALARS": False, "UNSIGNED_BYTE_IMAGES_AS_STRING": True,
+                "SIZE_1_ARRAY_UNPACK": True, "FORWARD_COMPATIBLE_ONLY": False, "USE_ACCELERATE": True}
+    assert {name: getattr(OpenGL, name) for name in expected} == expected
+    assert isinstance(OpenGL.__version__, str) and OpenGL.__version__.startswith("3.")
+    OpenGL.FULL_LOGGING = True  # accepted like PyOpenGL's
+    assert OpenGL.FULL_LOGGING is True
+
+
+def test_flags_match_the_installed_pyopengl():
+    """The defaults of every flag the installed PyOpenGL has (read in a clean process, no hook)."""
+    code = ("import json, OpenGL; print(json.dumps({k: getattr(OpenGL, k) for k in dir(OpenGL) "
+            "if k.isupper() and isinstance(getattr(OpenGL, k), bool)}))")
+    env = {k: v for k, v in __import__("os").environ.items() if not k.startswith("PYOPENGL_")}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env)
+    real = __import__("json").loads(out.stdout)
+    ours = {k: v for k, v in pyopengl_hook.FLAGS.items() if k in real}
+    assert ours == {k: real[k] for k in ours}
+    assert set(real) <= set(pyopengl_hook.FLAGS) | {"MODULE_ANNOTATIONS", "TYPE_ANNOTATIONS"}
+
+
+def test_flag_environment_variables_are_read(hook, monkeypatch):
+    monkeypatch.setenv("PYOPENGL_FULL_LOGGING", "true")
+    monkeypatch.setenv("PYOPENGL_STORE_POINTERS", "0")
+    pyopengl_hook.install()  # a fresh OpenGL package reads the environment
+    import OpenGL
+
+    assert OpenGL.FULL_LOGGING is True and OpenGL.STORE_POINTERS is False
+
+
+def test_error_checking_set_directly_on_fixedgl_is_seen_by_openGL(hook):  # noqa: N802
+    import OpenGL
+
+    import fixedgl
+
+    fixedgl.ERROR_CHECKING = False
+    assert OpenGL.ERROR_CHECKING is False
+    fixedgl.ERROR_CHECKING = True
+    assert OpenGL.ERROR_CHECKING is True
+
+
+def test_uninstall_restores_error_checking():
+    import fixedgl
+
+    pyopengl_hook.install()
+    import OpenGL
+
+    OpenGL.ERROR_CHECKING = False
+    pyopengl_hook.uninstall()
+    assert fixedgl.ERROR_CHECKING is True
+
+
+def test_pyopengl_helper_modules(hook):
+    import ctypes
+
+    from OpenGL import _bytes, constants, error, extensions
+    from OpenGL.arrays import ArrayDatatype, GLfloatArray, vbo
+
+    assert constants.GLfloat is ctypes.c_float and constants.GL_TRUE == 1
+    assert _bytes.as_8_bit("abc") == b"abc"
+    assert issubclass(error.NullFunctionError, error.Error)
+    assert ArrayDatatype.arrayByteCount(GLfloatArray.asArray([1, 2, 3])) == 12
+    assert callable(vbo.VBO) and callable(extensions.hasGLExtension)
+
+
+def test_extension_modules_import_in_every_style(hook):
+    namespace: dict = {}
+    exec("from OpenGL.GL.ARB.multitexture import *\n"
+         "from OpenGL.GL.EXT.rescale_normal import GL_RESCALE_NORMAL_EXT\n"
+         "import OpenGL.GL.ARB.vertex_buffer_object as vbo_ext\n"
+         "from OpenGL.GL.VERSION.GL_1_5 import glBindBuffer\n"
+         "from OpenGL.GL import ARB", namespace)
+    assert namespace["GL_TEXTURE0_ARB"] == 0x84C0  # ARB_multitexture's enum
+    assert namespace["GL_RESCALE_NORMAL_EXT"] == 0x803A
+    assert hasattr(namespace["vbo_ext"], "glGenBuffersARB")
+    assert namespace["ARB"].multitexture.GL_TEXTURE1_ARB == 0x84C1
+
+
+@pytest.mark.parametrize("module, why", [
+    ("OpenGL.GL.shaders", "GLSL shaders are not part of fixedgl"),
+    ("OpenGL.GL.ARB.no_such_extension", "fixedgl does not provide OpenGL.GL.ARB.no_such_extension"),
+    ("OpenGL.GL.NV.fence", "fixedgl does not provide OpenGL.GL.NV;"),  # the vendor package already
+    ("OpenGL.GL.VERSION.GL_3_0", "fixedgl does not provide OpenGL.GL.VERSION.GL_3_0"),
+    ("OpenGL.platform", "fixedgl does not provide OpenGL.platform"),
+])
+def test_absent_modules_fail_at_import_naming_them(hook, module, why):
+    with pytest.raises(ImportError, match=why) as raised:
+        __import__(module)
+    assert "OpenGL.GL.VERSION.GL_1_0 .. GL_2_1" in str(raised.value)  # what fixedgl covers
+
+
+def test_absent_package_attribute_is_named(hook):
+    import OpenGL
+
+    with pytest.raises(AttributeError, match="fixedgl does not provide OpenGL.not_a_flag"):
+        OpenGL.not_a_flag  # noqa: B018
+
+
+def test_run_reports_a_null_extension_function(tmp_path):
+    program = tmp_path / "null.py"
+    program.write_text("from OpenGL.GL.EXT.vertex_array import *\nglVertexPointerEXT(3, 0x1406, 0, 0, None)\n")
+    done = subprocess.run([sys.executable, "-m", "fixedgl", "run", str(program)], capture_output=True,
+                          text=True)
+    assert done.returncode == 3
+    assert "calls glVertexPointerEXT, which fixedgl does not provide" in done.stderr
+
+
+def test_run_reports_a_missing_attribute_of_a_module(tmp_path):
+    program = tmp_path / "attr.py"
+    program.write_text("from OpenGL import GL\nGL.glNotAFunction(1)\n")
+    done = subprocess.run([sys.executable, "-m", "fixedgl", "run", str(program)], capture_output=True,
+                          text=True)
+    assert done.returncode == 3
+    assert "calls glNotAFunction, which fixedgl does not provide" in done.stderr

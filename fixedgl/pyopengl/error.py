@@ -51,8 +51,10 @@ class NullFunction:
         return False
 
     def __call__(self, *args: Any, **kwargs: Any) -> NoReturn:
-        raise NullFunctionError(f"Attempt to call an undefined function {self.__name__}, "
-                                f"check for bool({self.__name__}) before calling: {self.why}")
+        error = NullFunctionError(f"Attempt to call an undefined function {self.__name__}, "
+                                  f"check for bool({self.__name__}) before calling: {self.why}")
+        error.name = self.__name__  # the function, for ``fixedgl run``'s report
+        raise error
 
     def __repr__(self) -> str:
         return f"<null GL function {self.__name__}>"

@@ -3,7 +3,8 @@
 ``VBO(data)`` holds a numpy array; ``bind()`` (or ``with vbo:``) generates the buffer on first use,
 binds it to its target and uploads the data with ``glBufferData`` (later slice assignments with
 ``glBufferSubData``); ``unbind()`` binds 0. Passed where GL takes a pointer, a bound VBO is the
-byte offset 0 and ``vbo + 12`` the offset 12 (ctypes' ``_as_parameter_``, a ``c_void_p``).
+byte offset 0 and ``vbo + 12`` the offset 12: both are ``c_void_p`` of that value, the form GL
+functions take a buffer offset in (PyOpenGL's array handlers turn them into the same pointer).
 The GL functions are fixedgl's core ``glGenBuffers`` / ``glBindBuffer`` / ``glBufferData`` ...,
 looked up when first used.
 """
@@ -41,11 +42,12 @@ def _constant(value: Any) -> int:
     return value
 
 
-class VBO:
-    """A buffer object holding ``data`` (PyOpenGL's ``OpenGL.arrays.vbo.VBO``)."""
+class VBO(ctypes.c_void_p):
+    """A buffer object holding ``data`` (PyOpenGL's ``OpenGL.arrays.vbo.VBO``); as a pointer, offset 0."""
 
     def __init__(self, data: Any, usage: Any = "GL_DYNAMIC_DRAW", target: Any = "GL_ARRAY_BUFFER",
                  size: int | None = None) -> None:
+        super().__init__(None)
         self.usage = _constant(usage)
         self.target = _constant(target)
         self.buffers: list[int] = []
@@ -71,6 +73,9 @@ class VBO:
 
     def __len__(self) -> int:
         return len(self.data)
+
+    def __bool__(self) -> bool:  # the data's truth, not the (null) pointer's
+        return len(self.data) > 0
 
     def __getattr__(self, key: str) -> Any:
         """Other attributes are the data array's (``vbo.shape``, ``vbo.dtype``), as in PyOpenGL."""
@@ -117,10 +122,6 @@ class VBO:
     def __add__(self, other: Any) -> VBOOffset:
         return VBOOffset(self, getattr(other, "offset", other))
 
-    @property
-    def _as_parameter_(self) -> ctypes.c_void_p:
-        return ctypes.c_void_p(0)
-
     def __enter__(self) -> VBO:
         self.bind()
         return self
@@ -130,12 +131,13 @@ class VBO:
         return False
 
 
-class VBOOffset:
+class VBOOffset(ctypes.c_void_p):
     """``vbo + offset``: a byte offset into a VBO, passed where GL takes a pointer."""
 
     def __init__(self, vbo: VBO, offset: int) -> None:
-        if not isinstance(offset, int):
-            raise TypeError(f"VBO offsets are integers, got {offset!r}")
+        if not isinstance(offset, int) or offset < 0:
+            raise TypeError(f"VBO offsets are non-negative integers, got {offset!r}")
+        super().__init__(offset)
         self.vbo = vbo
         self.offset = offset
 
@@ -146,10 +148,6 @@ class VBOOffset:
 
     def __add__(self, other: Any) -> VBOOffset:
         return VBOOffset(self.vbo, self.offset + getattr(other, "offset", other))
-
-    @property
-    def _as_parameter_(self) -> ctypes.c_void_p:
-        return ctypes.c_void_p(self.offset)
 
 
 __all__ = ["VBO", "VBOOffset"]
