@@ -16,7 +16,11 @@ from compat_tests.scenes import load_all
 SCENES = load_all()
 
 # Disagreements where fixedgl is wrong and not yet fixed: strict xfail, so a fix is noticed.
-FIXEDGL_OPEN_BUGS: dict[str, str] = {}
+FIXEDGL_OPEN_BUGS: dict[str, str] = {
+    "texture_state-error-glActiveTexture-unit8": (
+        "Mesa accepts GL_TEXTURE8..GL_TEXTURE191 (GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, units with "
+        "bindings only); fixedgl has the 8 fixed-function units and gives GL_INVALID_ENUM"),
+}
 
 
 def _param(scene: Scene) -> object:

@@ -14,6 +14,11 @@ from fixedgl.api.current import *
 from fixedgl.api.enable import *
 from fixedgl.api.evaluators import *
 from fixedgl.api.framebuffer import *
+from fixedgl.api.accum import *
+from fixedgl.api.fog import *
+from fixedgl.api.hints import *
+from fixedgl.api.rasterization import *
+from fixedgl.api.stencil import *
 from fixedgl.api.immediate import *
 from fixedgl.api.lighting import *
 from fixedgl.api.lists import *

@@ -19,6 +19,9 @@ from fixedgl.errors import ErrorFlag
 from fixedgl.matrices import MatrixStack
 from fixedgl.pipeline.arrays import ClientArrays
 from fixedgl.pipeline.batch import ImmediateBatch, RasterSink
+from fixedgl.pipeline.buffers import BufferBindings, BufferObjects
+from fixedgl.pipeline.evaluator_state import EvalGrid, EvaluatorMaps
+from fixedgl.pipeline.queries import QueryObjects
 from fixedgl.pipeline.state import (
     MAX_CLIP_PLANES,
     DisplayLists,
@@ -28,14 +31,20 @@ from fixedgl.pipeline.state import (
 )
 from fixedgl.raster.rasterizer import Rasterizer
 from fixedgl.raster.state import (
+    TEXTURE_UNIT_CAPABILITIES,
+    AccumState,
     ColorBufferState,
     DepthBufferState,
+    FogState,
+    HintState,
     LineState,
+    MultisampleState,
     PixelStoreState,
     PointState,
+    PolygonStippleState,
     ScissorState,
-    TextureBindings,
-    TextureEnvState,
+    StencilState,
+    TextureUnitState,
 )
 from fixedgl.raster.textures import TextureObjects
 from fixedgl.state import (
@@ -44,6 +53,7 @@ from fixedgl.state import (
     MAX_MODELVIEW_STACK_DEPTH,
     MAX_PROJECTION_STACK_DEPTH,
     MAX_TEXTURE_STACK_DEPTH,
+    MAX_TEXTURE_UNITS,
     CurrentState,
     LightingState,
     MaterialState,
@@ -56,14 +66,30 @@ _LIGHTING_INPUTS = frozenset(LIGHTING_INPUT_CAPABILITIES)
 
 class Capabilities(dict):
     """The glEnable table. Setting a capability the lighting result reads to a new value calls
-    ``on_change`` (the context's :meth:`Context.touch`), however the table is written."""
+    ``on_change`` (the context's :meth:`Context.touch`), however the table is written.
 
-    def __init__(self, initial: dict[int, bool], on_change: Callable[[], None]) -> None:
-        super().__init__(initial)
+    Each texture unit has its own TEXTURE_UNIT_CAPABILITIES (GL_TEXTURE_2D, GL_TEXTURE_GEN_S, ...):
+    they are stored under ``(unit, capability)`` keys, and the bare capability reads and writes
+    the one of the active unit (``active_unit()``), as glEnable and glIsEnabled do. Saving the
+    items saves every unit's."""
+
+    def __init__(self, initial: dict[int, bool], on_change: Callable[[], None],
+                 active_unit: Callable[[], int] = lambda: 0) -> None:
+        super().__init__({cap: on for cap, on in initial.items() if cap not in TEXTURE_UNIT_CAPABILITIES})
+        for unit in range(MAX_TEXTURE_UNITS):
+            super().update({(unit, cap): initial.get(cap, False) for cap in TEXTURE_UNIT_CAPABILITIES})
         self._on_change = on_change
+        self._active_unit = active_unit
 
-    def __setitem__(self, cap: int, value: bool) -> None:
-        if cap in _LIGHTING_INPUTS and self.get(cap) != value:
+    def __getitem__(self, cap: Any) -> bool:
+        if cap in TEXTURE_UNIT_CAPABILITIES:
+            cap = (self._active_unit(), int(cap))
+        return super().__getitem__(cap)
+
+    def __setitem__(self, cap: Any, value: bool) -> None:
+        if cap in TEXTURE_UNIT_CAPABILITIES:
+            cap = (self._active_unit(), int(cap))
+        elif cap in _LIGHTING_INPUTS and self.get(cap) != value:
             self._on_change()
         super().__setitem__(cap, value)
 
@@ -82,14 +108,19 @@ class Context:
         self.width, self.height = width, height
         self._lighting = LightingState()
         self._current = CurrentState()
-        self.enabled: dict[int, bool] = Capabilities(CAPABILITIES, self.touch)
+        # Texture units (GL 1.3): the active unit glActiveTexture selects, set before the enables.
+        self.active_texture = 0
+        self.client_active_texture = 0
+        self.enabled: dict[int, bool] = Capabilities(CAPABILITIES, self.touch, lambda: self.active_texture)
         self.polygon = PolygonState()
         self.matrix_mode: int = gl.GL_MODELVIEW
         self.stacks: dict[int, MatrixStack] = {
             gl.GL_MODELVIEW: MatrixStack(MAX_MODELVIEW_STACK_DEPTH),
             gl.GL_PROJECTION: MatrixStack(MAX_PROJECTION_STACK_DEPTH),
-            gl.GL_TEXTURE: MatrixStack(MAX_TEXTURE_STACK_DEPTH),
         }
+        # One texture matrix stack per unit; ``stacks[GL_TEXTURE]`` is the active unit's.
+        self.texture_stacks = tuple(MatrixStack(MAX_TEXTURE_STACK_DEPTH) for _ in range(MAX_TEXTURE_UNITS))
+        self.stacks[gl.GL_TEXTURE] = self.texture_stacks[0]
         self.errors = ErrorFlag()
         self.attrib_stack: list[list[tuple[int, object]]] = []
         self.begin_mode: int | None = None
@@ -102,16 +133,34 @@ class Context:
         self.selection = SelectionState()
         self.lists = DisplayLists()
         self.arrays = ClientArrays()
+        # Buffer objects, occlusion queries and the client attribute stack (fixedgl.pipeline.buffers,
+        # fixedgl.api.occlusion, fixedgl.api.client_attrib).
+        self.buffers = BufferObjects()
+        self.buffer_bindings = BufferBindings()
+        self.queries = QueryObjects()
+        self.client_attrib_stack: list[list[tuple[int, object]]] = []
         # Rasterizer state (fixedgl.raster.state) and texture objects.
         self.color_buffer = ColorBufferState()
         self.depth_buffer = DepthBufferState()
         self.scissor = ScissorState(box=(0, 0, width, height))
         self.point = PointState()
         self.line = LineState()
-        self.texture_env = TextureEnvState()
-        self.texture_bindings = TextureBindings()
+        # Per-fragment and framebuffer state of its own attribute groups (fixedgl.api.fog, hints,
+        # stencil, accum, framebuffer, rasterization); the read buffer is GL_PIXEL_MODE_BIT's.
+        self.hints = HintState()
+        self.fog = FogState()
+        self.stencil = StencilState()
+        self.accum = AccumState()
+        self.multisample = MultisampleState()
+        self.polygon_stipple = PolygonStippleState()
+        self.read_buffer: int = gl.GL_FRONT
+        # Per texture unit: bindings, environment, coordinate generation (replaced as a whole).
+        self.texture_units: tuple[TextureUnitState, ...] = (TextureUnitState(),) * MAX_TEXTURE_UNITS
         self.pixel_store = PixelStoreState()
         self.textures = TextureObjects()
+        # Evaluators (fixedgl.pipeline.evaluator_state): every map's control points, and the grids.
+        self.eval_maps = EvaluatorMaps()
+        self.eval_grid = EvalGrid()
         # Where GL_RENDER sends rasterizable primitives: the software rasterizer by default
         # (a framebuffer of width x height); None discards them.
         self.raster: RasterSink | None = Rasterizer(self, width, height)

@@ -23,6 +23,7 @@ MAX_SPOT_EXPONENT = 128.0
 MAX_MODELVIEW_STACK_DEPTH = 32
 MAX_PROJECTION_STACK_DEPTH = 32
 MAX_TEXTURE_STACK_DEPTH = 10
+MAX_TEXTURE_UNITS = 8  # fixed-function units (GL_MAX_TEXTURE_UNITS), as Mesa llvmpipe reports
 MAX_ATTRIB_STACK_DEPTH = 16
 
 BLACK: Vec4 = (0.0, 0.0, 0.0, 1.0)
@@ -128,6 +129,10 @@ class CurrentState(NamedTuple):
     normal: Vec3 = (0.0, 0.0, 1.0)
     texture_coords: Vec4 = (0.0, 0.0, 0.0, 1.0)
     edge_flag: bool = True
+    # The current texture coordinates of units 1, 2, ... (glMultiTexCoord); unit 0's are above.
+    other_texture_coords: tuple[Vec4, ...] = ((0.0, 0.0, 0.0, 1.0),) * (MAX_TEXTURE_UNITS - 1)
+    fog_coord: float = 0.0
+    index: float = 1.0
 
 
 # Capabilities glEnable accepts and their initial values. Those not listed here are GL_INVALID_ENUM.
@@ -144,8 +149,10 @@ CAPABILITIES: dict[int, bool] = {
         gl.GL_INDEX_LOGIC_OP, gl.GL_AUTO_NORMAL, gl.GL_COLOR_SUM, gl.GL_POINT_SPRITE,
         gl.GL_VERTEX_PROGRAM_POINT_SIZE, gl.GL_VERTEX_PROGRAM_TWO_SIDE,
         gl.GL_SAMPLE_ALPHA_TO_COVERAGE, gl.GL_SAMPLE_ALPHA_TO_ONE, gl.GL_SAMPLE_COVERAGE,
-        gl.GL_MAP1_VERTEX_3, gl.GL_MAP1_VERTEX_4, gl.GL_MAP2_VERTEX_3, gl.GL_MAP2_VERTEX_4,
-        gl.GL_MAP1_NORMAL, gl.GL_MAP2_NORMAL, gl.GL_MAP1_COLOR_4, gl.GL_MAP2_COLOR_4,
+        # The evaluators' maps (GL_MAP1_* and GL_MAP2_*: every glMap target).
+        *(getattr(gl, f"GL_MAP{n}_{target}") for n in (1, 2) for target in (
+            "VERTEX_3", "VERTEX_4", "INDEX", "COLOR_4", "NORMAL", "TEXTURE_COORD_1", "TEXTURE_COORD_2",
+            "TEXTURE_COORD_3", "TEXTURE_COORD_4")),
         *(gl.GL_LIGHT0 + i for i in range(MAX_LIGHTS)),
         *(gl.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES)),
     )
@@ -168,10 +175,14 @@ POLYGON_CAPABILITIES = frozenset(
 
 @dataclass(frozen=True)
 class PolygonState:
+    """GL_POLYGON_BIT but its enables: winding, culling, polygon modes and glPolygonOffset's."""
+
     front_face: int = gl.GL_CCW
     cull_face_mode: int = gl.GL_BACK
     front_mode: int = gl.GL_FILL
     back_mode: int = gl.GL_FILL
+    offset_factor: float = 0.0
+    offset_units: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -15,6 +15,10 @@ MODULES = (
     "compat_tests.scenes.attrib",
     "compat_tests.scenes.feedback",
     "compat_tests.scenes.selection",
+    "compat_tests.scenes.fragment_state",
+    "compat_tests.scenes.evaluators",
+    "compat_tests.scenes.texture_state",
+    "compat_tests.scenes.arrays_state",
     "compat_tests.scenes.implementation",
 )
 

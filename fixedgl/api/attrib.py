@@ -2,14 +2,13 @@
 
 Each group is a pair (save, restore). State records are immutable, so saving is taking
 references; only the enable table and the matrix mode need copying. Bits of groups fixedgl does
-not keep (e.g. GL_FOG_BIT, GL_STENCIL_BUFFER_BIT) are accepted and ignored, so
-GL_ALL_ATTRIB_BITS works.
+not keep are accepted and ignored, so GL_ALL_ATTRIB_BITS works.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from fixedgl import constants as gl
@@ -17,10 +16,13 @@ from fixedgl import convert
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import GLFailure
+from fixedgl.pipeline.evaluator_state import EVAL_CAPABILITIES
+from fixedgl.raster.state import TEXTURE_UNIT_CAPABILITIES
 from fixedgl.raster.textures import TextureParams
 from fixedgl.state import (
     LIGHTING_CAPABILITIES,
     MAX_ATTRIB_STACK_DEPTH,
+    MAX_TEXTURE_UNITS,
     POLYGON_CAPABILITIES,
     TRANSFORM_CAPABILITIES,
     LightingState,
@@ -30,9 +32,11 @@ __all__ = ["glPopAttrib", "glPushAttrib"]
 
 COLOR_BUFFER_CAPABILITIES = frozenset(
     {gl.GL_BLEND, gl.GL_ALPHA_TEST, gl.GL_DITHER, gl.GL_COLOR_LOGIC_OP, gl.GL_INDEX_LOGIC_OP})
+MULTISAMPLE_CAPABILITIES = frozenset(
+    {gl.GL_MULTISAMPLE, gl.GL_SAMPLE_ALPHA_TO_COVERAGE, gl.GL_SAMPLE_ALPHA_TO_ONE, gl.GL_SAMPLE_COVERAGE})
+# Every unit's texture enables (``ctx.enabled`` keys them by unit).
 TEXTURE_CAPABILITIES = frozenset(
-    {gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_3D, gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_GEN_S,
-     gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_GEN_Q})
+    (unit, cap) for unit in range(MAX_TEXTURE_UNITS) for cap in TEXTURE_UNIT_CAPABILITIES)
 
 
 @dataclass(frozen=True)
@@ -91,26 +95,44 @@ def _set_attrs(*names: str) -> tuple[Callable[[Context], Any], Callable[[Context
     return save, restore
 
 
-TexturingState = tuple[Any, Any, dict[tuple[int, int], TextureParams]]
+TexturingState = tuple[int, tuple[Any, ...], dict[tuple[int, int], TextureParams]]
 
 
 def _save_texturing(ctx: Context) -> TexturingState:
-    """Bindings, environment, and the parameters of every bound texture object."""
+    """The active unit, every unit's record (bindings, environment, coordinate generation) and
+    the parameters of every texture object bound on any unit."""
     params = {(target, name): ctx.textures.get(target, name).params
-              for target, name in ctx.texture_bindings.bound}
-    return ctx.texture_bindings, ctx.texture_env, params
+              for unit in ctx.texture_units for target, name in unit.bindings.bound}
+    return ctx.active_texture, ctx.texture_units, params
 
 
 def _restore_texturing(ctx: Context, saved: TexturingState) -> None:
-    bindings, env, params = saved
+    active, units, params = saved
     for (target, name), value in params.items():
         if name == 0 or name in ctx.textures.objects:  # objects deleted since stay deleted
             ctx.textures.get(target, name).params = value
-    for target, name in bindings.bound:
-        if name != 0 and name not in ctx.textures.objects:
-            bindings = bindings.with_binding(target, 0)
-    ctx.texture_bindings = bindings
-    ctx.texture_env = env
+    restored = []
+    for unit, now in zip(units, ctx.texture_units):
+        bindings = unit.bindings
+        for target, name in bindings.bound:
+            if name != 0 and name not in ctx.textures.objects:
+                bindings = bindings.with_binding(target, 0)
+        # GL_COORD_REPLACE belongs to GL_POINT_BIT: this group leaves it as it is.
+        restored.append(replace(unit, bindings=bindings, coord_replace=now.coord_replace))
+    ctx.texture_units = tuple(restored)
+    ctx.active_texture = active
+    ctx.stacks[gl.GL_TEXTURE] = ctx.texture_stacks[active]
+
+
+def _save_point(ctx: Context) -> tuple[Any, tuple[bool, ...]]:
+    """The point record and every unit's GL_COORD_REPLACE."""
+    return ctx.point, tuple(unit.coord_replace for unit in ctx.texture_units)
+
+
+def _restore_point(ctx: Context, saved: tuple[Any, tuple[bool, ...]]) -> None:
+    ctx.point, coord_replace = saved
+    ctx.texture_units = tuple(replace(unit, coord_replace=on)
+                              for unit, on in zip(ctx.texture_units, coord_replace))
 
 
 GROUPS: dict[int, AttribGroup] = {
@@ -127,11 +149,19 @@ GROUPS: dict[int, AttribGroup] = {
     gl.GL_COLOR_BUFFER_BIT: _with_enables(COLOR_BUFFER_CAPABILITIES, *_set_attrs("color_buffer")),
     gl.GL_DEPTH_BUFFER_BIT: _with_enables(frozenset({gl.GL_DEPTH_TEST}), *_set_attrs("depth_buffer")),
     gl.GL_SCISSOR_BIT: _with_enables(frozenset({gl.GL_SCISSOR_TEST}), *_set_attrs("scissor")),
-    gl.GL_POINT_BIT: _with_enables(frozenset({gl.GL_POINT_SMOOTH}), *_set_attrs("point")),
+    gl.GL_POINT_BIT: _with_enables(frozenset({gl.GL_POINT_SMOOTH}), _save_point, _restore_point),
     gl.GL_LINE_BIT: _with_enables(frozenset({gl.GL_LINE_SMOOTH, gl.GL_LINE_STIPPLE}), *_set_attrs("line")),
+    gl.GL_EVAL_BIT: _with_enables(EVAL_CAPABILITIES, *_set_attrs("eval_grid")),
     gl.GL_TEXTURE_BIT: _with_enables(TEXTURE_CAPABILITIES, _save_texturing, _restore_texturing),
     gl.GL_LIST_BIT: AttribGroup(lambda ctx: ctx.lists.base,
                                 lambda ctx, base: setattr(ctx.lists, "base", base)),
+    gl.GL_HINT_BIT: AttribGroup(*_set_attrs("hints")),
+    gl.GL_FOG_BIT: _with_enables(frozenset({gl.GL_FOG}), *_set_attrs("fog")),
+    gl.GL_STENCIL_BUFFER_BIT: _with_enables(frozenset({gl.GL_STENCIL_TEST}), *_set_attrs("stencil")),
+    gl.GL_ACCUM_BUFFER_BIT: AttribGroup(*_set_attrs("accum")),
+    gl.GL_MULTISAMPLE_BIT: _with_enables(MULTISAMPLE_CAPABILITIES, *_set_attrs("multisample")),
+    gl.GL_POLYGON_STIPPLE_BIT: AttribGroup(*_set_attrs("polygon_stipple")),  # the enable is not in it
+    gl.GL_PIXEL_MODE_BIT: AttribGroup(*_set_attrs("read_buffer")),
 }
 
 

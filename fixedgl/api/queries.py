@@ -18,6 +18,14 @@ import numpy as np
 from fixedgl import constants as gl
 from fixedgl import convert
 from fixedgl import extensions as ext
+from fixedgl.api import accum, fog, framebuffer, hints, rasterization, stencil
+from fixedgl.api.arrays import QUERIES as ARRAY_QUERIES
+from fixedgl.api.buffers import QUERIES as BUFFER_QUERIES
+from fixedgl.api.client_attrib import QUERIES as CLIENT_ATTRIB_QUERIES
+from fixedgl.api.current import QUERIES as CURRENT_QUERIES
+from fixedgl.api.evaluators import QUERIES as EVALUATOR_QUERIES
+from fixedgl.api.multitexture import QUERIES as MULTITEXTURE_QUERIES
+from fixedgl.api.textures import QUERIES as TEXTURE_QUERIES
 from fixedgl.api.viewport import MAX_VIEWPORT_DIMS
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
@@ -32,7 +40,6 @@ from fixedgl.raster.state import (
     POINT_SIZE_RANGE,
     SIZE_GRANULARITY,
     SUBPIXEL_BITS,
-    TARGET_BINDINGS,
 )
 from fixedgl.state import (
     CAPABILITIES,
@@ -48,11 +55,13 @@ __all__ = ["glGetBooleanv", "glGetDoublev", "glGetError", "glGetFloatv", "glGetI
 
 Reader = Callable[[Context], Any]
 # Integer conversions by kind. "mapped": colors/normals/matrices (Mesa's FLOAT_TO_INT);
-# "rounded": other floats; "exact": values that already are integers (enums, counts, booleans).
+# "rounded": other floats; "exact": values that already are integers (enums, counts, booleans);
+# "unsigned": GLuint values (stencil masks), saturated at the largest int.
 TO_INT = {
     "mapped": convert.float_to_int_mapped,
     "rounded": convert.float_to_int_rounded,
     "exact": convert.float_to_int_truncated,
+    "unsigned": convert.unsigned_to_int_saturated,
 }
 
 
@@ -119,12 +128,6 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     gl.GL_COLOR_WRITEMASK: (lambda c: c.color_buffer.color_mask, "exact"),
     gl.GL_ALPHA_TEST_FUNC: (lambda c: c.color_buffer.alpha_func, "exact"),
     gl.GL_ALPHA_TEST_REF: (lambda c: c.color_buffer.alpha_ref, "mapped"),
-    gl.GL_BLEND_SRC: (lambda c: c.color_buffer.blend_src, "exact"),
-    gl.GL_BLEND_DST: (lambda c: c.color_buffer.blend_dst, "exact"),
-    gl.GL_BLEND_SRC_RGB: (lambda c: c.color_buffer.blend_src, "exact"),
-    gl.GL_BLEND_DST_RGB: (lambda c: c.color_buffer.blend_dst, "exact"),
-    gl.GL_BLEND_SRC_ALPHA: (lambda c: c.color_buffer.blend_src, "exact"),
-    gl.GL_BLEND_DST_ALPHA: (lambda c: c.color_buffer.blend_dst, "exact"),
     gl.GL_BLEND_COLOR: (lambda c: c.color_buffer.blend_color, "mapped"),
     gl.GL_DEPTH_CLEAR_VALUE: (lambda c: c.depth_buffer.clear, "mapped"),
     gl.GL_DEPTH_FUNC: (lambda c: c.depth_buffer.func, "exact"),
@@ -139,8 +142,6 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     gl.GL_LINE_WIDTH_GRANULARITY: (lambda c: SIZE_GRANULARITY, "rounded"),
     gl.GL_ALIASED_LINE_WIDTH_RANGE: (lambda c: LINE_WIDTH_RANGE, "rounded"),
     gl.GL_MAX_TEXTURE_SIZE: (lambda c: MAX_TEXTURE_SIZE, "exact"),
-    **{binding: ((lambda c, target=target: c.texture_bindings.name(target)), "exact")
-       for target, binding in TARGET_BINDINGS.items()},
     gl.GL_PACK_ALIGNMENT: (lambda c: c.pixel_store.pack_alignment, "exact"),
     gl.GL_UNPACK_ALIGNMENT: (lambda c: c.pixel_store.unpack_alignment, "exact"),
     gl.GL_PACK_ROW_LENGTH: (lambda c: c.pixel_store.pack_row_length, "exact"),
@@ -152,7 +153,6 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     **{bits: ((lambda c: COLOR_BITS), "exact")
        for bits in (gl.GL_RED_BITS, gl.GL_GREEN_BITS, gl.GL_BLUE_BITS, gl.GL_ALPHA_BITS)},
     gl.GL_DEPTH_BITS: (lambda c: DEPTH_BITS, "exact"),
-    gl.GL_STENCIL_BITS: (lambda c: 0, "exact"),
     gl.GL_DOUBLEBUFFER: (lambda c: False, "exact"),
     gl.GL_RGBA_MODE: (lambda c: True, "exact"),
     gl.GL_INDEX_MODE: (lambda c: False, "exact"),
@@ -168,7 +168,11 @@ QUERIES: dict[int, tuple[Reader, str]] = {
 } | {cap: ((lambda c, cap=cap: c.enabled[cap]), "exact") for cap in CAPABILITIES}
 
 # The areas' own tables (each a dict pname -> (reader, integer rule), like the one above).
-AREA_QUERIES: tuple[dict[int, tuple[Reader, str]], ...] = ()
+AREA_QUERIES: tuple[dict[int, tuple[Reader, str]], ...] = (
+    EVALUATOR_QUERIES,
+    ARRAY_QUERIES, BUFFER_QUERIES, CLIENT_ATTRIB_QUERIES, CURRENT_QUERIES, TEXTURE_QUERIES,
+    MULTITEXTURE_QUERIES,
+    hints.QUERIES, fog.QUERIES, stencil.QUERIES, accum.QUERIES, framebuffer.QUERIES, rasterization.QUERIES)
 for _table in AREA_QUERIES:
     QUERIES.update(_table)
 

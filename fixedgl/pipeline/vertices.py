@@ -7,7 +7,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fixedgl import constants as gl
 from fixedgl.context import Context
 from fixedgl.lighting import light_eye_space
 from fixedgl.lighting.eye_space import eye_positions
@@ -104,7 +103,7 @@ def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndar
     eye = eye_positions(ctx.modelview, batch.positions)
     with np.errstate(invalid="ignore", over="ignore"):  # NaN / Inf vertices become unusable below
         clip = eye @ ctx.projection.T
-    texture_matrix = ctx.stacks[gl.GL_TEXTURE].top
+    texture_matrix = ctx.texture_stacks[0].top  # unit 0: the one the rasterizer samples
     texcoords = batch.texcoords if np.array_equal(texture_matrix, np.eye(4)) else \
         batch.texcoords @ texture_matrix.T
     # Static geometry drawn again with the same lighting state and modelview: its colors as before.

@@ -9,7 +9,8 @@ Coloring (:func:`shade`): interpolated primary color, texturing (GL_TEXTURE_2D w
 texture, through the texture environment), then the color sum (the secondary color is added
 after texturing when lighting or GL_COLOR_SUM is enabled). Per-fragment operations
 (:func:`process`, :func:`write`): the alpha test, the depth test (all eight functions,
-glDepthMask), blending (glBlendFunc), the color mask. The scissor test is applied by the
+glDepthMask), blending (glBlendFuncSeparate, glBlendEquationSeparate) or the color logic op,
+the color mask, the draw buffer (GL_NONE writes no color). The scissor test is applied by the
 rasterizers, which only produce fragments inside the scissor box.
 
 Fragments of one batch that land on the same pixel must be applied in primitive order. They are
@@ -27,6 +28,7 @@ import numpy as np
 from fixedgl import constants as gl
 from fixedgl.pipeline.batch import WindowPrimitives
 from fixedgl.raster.framebuffer import Framebuffer, color_to_unorm8, depth_to_int
+from fixedgl.raster.state import ColorBufferState
 from fixedgl.raster.textures import TextureObject, apply_env, sample
 
 if TYPE_CHECKING:
@@ -98,10 +100,11 @@ def interpolate(fragments: Fragments, values: np.ndarray, weights: np.ndarray | 
 
 
 def active_texture(ctx: Context) -> TextureObject | None:
-    """The texture GL_TEXTURE_2D samples, or None (disabled, or the bound texture is incomplete)."""
-    if not ctx.enabled[gl.GL_TEXTURE_2D]:
+    """The texture GL_TEXTURE_2D of unit 0 samples, or None (disabled, or the bound texture is
+    incomplete). The other units, targets and texture generation are state only."""
+    if not ctx.enabled[(0, gl.GL_TEXTURE_2D)]:
         return None
-    texture = ctx.textures.get(gl.GL_TEXTURE_2D, ctx.texture_bindings.name(gl.GL_TEXTURE_2D))
+    texture = ctx.textures.get(gl.GL_TEXTURE_2D, ctx.texture_units[0].bindings.name(gl.GL_TEXTURE_2D))
     return texture if texture.complete() else None
 
 
@@ -151,8 +154,8 @@ def shade(ctx: Context, fragments: Fragments, primitives: WindowPrimitives) -> n
             q = np.where(coords[:, 2] == 0, 1.0, coords[:, 2])
             s, t = coords[:, 0] / q, coords[:, 1] / q
         texel = sample(texture, s, t, _lod(fragments, texcoords, gathered, texture))
-        color = apply_env(ctx.texture_env.mode, texture.levels[0].base_format, color, texel,
-                          ctx.texture_env.color)
+        env = ctx.texture_units[0].env
+        color = apply_env(env.mode, texture.levels[0].base_format, color, texel, env.color)
     if ctx.enabled[gl.GL_LIGHTING] or ctx.enabled[gl.GL_COLOR_SUM]:
         secondary = interpolate(fragments, primitives.secondary)
         color = color.copy()
@@ -239,9 +242,67 @@ def _depth_stage(ctx: Context, framebuffer: Framebuffer, fragments: Fragments,
     return np.sort(np.concatenate(passed_parts)) if passed_parts else np.zeros(0, dtype=np.intp)
 
 
-def _blending(ctx: Context) -> bool:
+BlendEquation = Callable[[np.ndarray, np.ndarray, np.ndarray, np.ndarray], np.ndarray]
+# glBlendEquation's modes: (source, destination, source factor, destination factor) -> result.
+BLEND_EQUATIONS: dict[int, BlendEquation] = {
+    gl.GL_FUNC_ADD: lambda s, d, sf, df: s * sf + d * df,
+    gl.GL_FUNC_SUBTRACT: lambda s, d, sf, df: s * sf - d * df,
+    gl.GL_FUNC_REVERSE_SUBTRACT: lambda s, d, sf, df: d * df - s * sf,
+    gl.GL_MIN: lambda s, d, sf, df: np.minimum(s, d),
+    gl.GL_MAX: lambda s, d, sf, df: np.maximum(s, d),
+}
+# glLogicOp's operations on 8-bit source and destination components.
+LOGIC_OPS: dict[int, Callable[[np.ndarray, np.ndarray], np.ndarray]] = {
+    gl.GL_CLEAR: lambda s, d: np.zeros_like(d),
+    gl.GL_AND: lambda s, d: s & d,
+    gl.GL_AND_REVERSE: lambda s, d: s & ~d,
+    gl.GL_COPY: lambda s, d: s,
+    gl.GL_AND_INVERTED: lambda s, d: ~s & d,
+    gl.GL_NOOP: lambda s, d: d,
+    gl.GL_XOR: lambda s, d: s ^ d,
+    gl.GL_OR: lambda s, d: s | d,
+    gl.GL_NOR: lambda s, d: ~(s | d),
+    gl.GL_EQUIV: lambda s, d: ~(s ^ d),
+    gl.GL_INVERT: lambda s, d: ~d,
+    gl.GL_OR_REVERSE: lambda s, d: s | ~d,
+    gl.GL_COPY_INVERTED: lambda s, d: ~s,
+    gl.GL_OR_INVERTED: lambda s, d: ~s | d,
+    gl.GL_NAND: lambda s, d: ~(s & d),
+    gl.GL_SET: lambda s, d: np.full_like(d, 255),
+}
+
+
+def _blend_is_identity(state: ColorBufferState) -> bool:
+    """Whether blending writes the source color unchanged (ONE, ZERO with an adding equation)."""
+    terms = ((state.blend_equation_rgb, state.blend_src_rgb, state.blend_dst_rgb),
+             (state.blend_equation_alpha, state.blend_src_alpha, state.blend_dst_alpha))
+    return all(eq in (gl.GL_FUNC_ADD, gl.GL_FUNC_SUBTRACT) and src == gl.GL_ONE and dst == gl.GL_ZERO
+               for eq, src, dst in terms)
+
+
+def _reads_destination(ctx: Context) -> bool:
+    """Whether the color written depends on the one in the buffer: a logic op other than GL_COPY
+    (which replaces blending when enabled, GL 2.1 section 4.1.10), or blending other than the identity."""
     state = ctx.color_buffer
-    return ctx.enabled[gl.GL_BLEND] and not (state.blend_src == gl.GL_ONE and state.blend_dst == gl.GL_ZERO)
+    if ctx.enabled[gl.GL_COLOR_LOGIC_OP]:
+        return state.logic_op != gl.GL_COPY
+    return ctx.enabled[gl.GL_BLEND] and not _blend_is_identity(state)
+
+
+def blend(state: ColorBufferState, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+    """Source colors blended with destination colors, (n, 4) in [0, 1], with the RGB and the alpha
+    equations and factors (glBlendEquationSeparate, glBlendFuncSeparate)."""
+    constant = np.asarray(state.blend_color, dtype=np.float32)
+
+    def blended(equation: int, src_factor: int, dst_factor: int) -> np.ndarray:
+        return BLEND_EQUATIONS[equation](src, dst, _blend_factor(src_factor, src, dst, constant),
+                                         _blend_factor(dst_factor, src, dst, constant))
+
+    rgb = blended(state.blend_equation_rgb, state.blend_src_rgb, state.blend_dst_rgb)
+    alpha_terms = (state.blend_equation_alpha, state.blend_src_alpha, state.blend_dst_alpha)
+    if alpha_terms == (state.blend_equation_rgb, state.blend_src_rgb, state.blend_dst_rgb):
+        return rgb
+    return np.concatenate([rgb[:, :3], blended(*alpha_terms)[:, 3:]], axis=1)
 
 
 def _last_per_pixel(pixels: np.ndarray) -> np.ndarray:
@@ -253,21 +314,21 @@ def _color_stage(ctx: Context, framebuffer: Framebuffer, pixels: np.ndarray, col
     """Blend (in order) and store colors that passed every test, through the color mask."""
     state = ctx.color_buffer
     mask = np.array(state.color_mask, dtype=bool)
-    if not mask.any() or len(pixels) == 0:
+    if not mask.any() or len(pixels) == 0 or state.draw_buffer == gl.GL_NONE:
         return
-    if not _blending(ctx):
+    if not _reads_destination(ctx):
         last = _last_per_pixel(pixels)
         _store(framebuffer, pixels[last], color_to_unorm8(colors[last]), mask)
         return
     color = framebuffer.color.reshape(-1, 4)
-    constant = np.asarray(state.blend_color, dtype=np.float32)
+    logic_op = LOGIC_OPS[state.logic_op] if ctx.enabled[gl.GL_COLOR_LOGIC_OP] else None
     for layer in _layers(pixels):
         where = pixels[layer]
-        src = colors[layer]
-        dst = color[where].astype(np.float32) / 255.0
-        blended = (src * _blend_factor(state.blend_src, src, dst, constant)
-                   + dst * _blend_factor(state.blend_dst, src, dst, constant))
-        _store(framebuffer, where, color_to_unorm8(blended), mask)
+        if logic_op is not None:
+            values = logic_op(color_to_unorm8(colors[layer]), color[where])
+        else:
+            values = color_to_unorm8(blend(state, colors[layer], color[where].astype(np.float32) / 255.0))
+        _store(framebuffer, where, values, mask)
 
 
 def process(ctx: Context, framebuffer: Framebuffer, fragments: Fragments,
@@ -288,14 +349,17 @@ def process(ctx: Context, framebuffer: Framebuffer, fragments: Fragments,
         if depth_test:
             keep = _depth_stage(ctx, framebuffer, fragments, pixels)
             colors, pixels = colors[keep], pixels[keep]
+        ctx.queries.count_samples(len(pixels))
         _color_stage(ctx, framebuffer, pixels, colors)
         return
     if depth_test:
         keep = _depth_stage(ctx, framebuffer, fragments, pixels)
         fragments, pixels = fragments.take(keep), pixels[keep]
-    if not any(ctx.color_buffer.color_mask) or len(fragments) == 0:
+    ctx.queries.count_samples(len(pixels))  # an active occlusion query counts what passed
+    state = ctx.color_buffer
+    if len(fragments) == 0 or not any(state.color_mask) or state.draw_buffer == gl.GL_NONE:
         return
-    if not _blending(ctx):
+    if not _reads_destination(ctx):
         keep = _last_per_pixel(pixels)
         fragments, pixels = fragments.take(keep), pixels[keep]
     _color_stage(ctx, framebuffer, pixels, shade(ctx, fragments, primitives))
@@ -313,6 +377,7 @@ def write(ctx: Context, framebuffer: Framebuffer, fragments: Fragments, colors: 
     if ctx.enabled[gl.GL_DEPTH_TEST]:
         keep = _depth_stage(ctx, framebuffer, fragments, pixels)
         colors, pixels = colors[keep], pixels[keep]
+    ctx.queries.count_samples(len(pixels))
     _color_stage(ctx, framebuffer, pixels, colors)
 
 

@@ -27,7 +27,11 @@ MIN_FILTERS = (gl.GL_NEAREST, gl.GL_LINEAR, *MIPMAP_FILTERS)
 MAG_FILTERS = (gl.GL_NEAREST, gl.GL_LINEAR)
 WRAP_MODES = (gl.GL_REPEAT, gl.GL_CLAMP, gl.GL_CLAMP_TO_EDGE, gl.GL_CLAMP_TO_BORDER,
               gl.GL_MIRRORED_REPEAT)
-ENV_MODES = (gl.GL_MODULATE, gl.GL_REPLACE, gl.GL_DECAL, gl.GL_BLEND, gl.GL_ADD)
+ENV_MODES = (gl.GL_MODULATE, gl.GL_REPLACE, gl.GL_DECAL, gl.GL_BLEND, gl.GL_ADD, gl.GL_COMBINE)
+COMPARE_MODES = (gl.GL_NONE, gl.GL_COMPARE_R_TO_TEXTURE)
+COMPARE_FUNCS = (gl.GL_LEQUAL, gl.GL_GEQUAL, gl.GL_LESS, gl.GL_GREATER, gl.GL_EQUAL, gl.GL_NOTEQUAL,
+                 gl.GL_ALWAYS, gl.GL_NEVER)
+DEPTH_TEXTURE_MODES = (gl.GL_LUMINANCE, gl.GL_INTENSITY, gl.GL_ALPHA, gl.GL_RED)
 
 # Internal formats accepted by glTexImage2D, by the base format they select (Table 3.16).
 BASE_FORMATS: dict[int, int] = {
@@ -62,11 +66,16 @@ class TextureParams:
     border_color: Vec4 = (0.0, 0.0, 0.0, 0.0)
     priority: float = 1.0
     generate_mipmap: bool = False
-    # Stored and queried; sampling always uses levels 0..q (GL's defaults for these).
+    # Stored and queried; sampling always uses levels 0..q (GL's defaults for these) and
+    # ignores the bias and the depth comparison (state only).
     min_lod: float = -1000.0
     max_lod: float = 1000.0
     base_level: int = 0
     max_level: int = 1000
+    lod_bias: float = 0.0
+    compare_mode: int = gl.GL_NONE
+    compare_func: int = gl.GL_LEQUAL
+    depth_texture_mode: int = gl.GL_LUMINANCE
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,398 @@
+"""Texturing state against Mesa: texture units, coordinate generation, the environment, texture
+parameters; their defaults, setters, errors, attribute groups and display-list behaviour.
+
+Scenes read the state of every unit (switching the active unit, then switching back), so a
+change that leaks into another unit shows. Values set are exact in float32.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from compat_tests.mesa import GLModule, SceneFunction, add_scene
+from compat_tests.scenes.common import errors, get
+
+Call = Callable[[GLModule], Any]
+BAD_ENUM = 0x1234
+UNITS = 8
+UNIT_ENABLES = ("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP",
+                "GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T", "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_Q")
+BINDINGS = ("GL_TEXTURE_BINDING_1D", "GL_TEXTURE_BINDING_2D", "GL_TEXTURE_BINDING_3D",
+            "GL_TEXTURE_BINDING_CUBE_MAP")
+TARGETS = ("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP")
+ENV_PNAMES = ("GL_TEXTURE_ENV_MODE", "GL_TEXTURE_ENV_COLOR", "GL_COMBINE_RGB", "GL_COMBINE_ALPHA",
+              "GL_SOURCE0_RGB", "GL_SOURCE1_RGB", "GL_SOURCE2_RGB", "GL_SOURCE0_ALPHA",
+              "GL_SOURCE1_ALPHA", "GL_SOURCE2_ALPHA", "GL_OPERAND0_RGB", "GL_OPERAND1_RGB",
+              "GL_OPERAND2_RGB", "GL_OPERAND0_ALPHA", "GL_OPERAND1_ALPHA", "GL_OPERAND2_ALPHA",
+              "GL_RGB_SCALE", "GL_ALPHA_SCALE")
+COORDS = ("GL_S", "GL_T", "GL_R", "GL_Q")
+TEXGEN_PNAMES = ("GL_TEXTURE_GEN_MODE", "GL_OBJECT_PLANE", "GL_EYE_PLANE")
+PARAM_PNAMES = ("GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_MAG_FILTER", "GL_TEXTURE_WRAP_S",
+                "GL_TEXTURE_WRAP_T", "GL_TEXTURE_WRAP_R", "GL_TEXTURE_BORDER_COLOR", "GL_TEXTURE_PRIORITY",
+                "GL_TEXTURE_RESIDENT", "GL_TEXTURE_MIN_LOD", "GL_TEXTURE_MAX_LOD", "GL_TEXTURE_BASE_LEVEL",
+                "GL_TEXTURE_MAX_LEVEL", "GL_TEXTURE_LOD_BIAS", "GL_DEPTH_TEXTURE_MODE",
+                "GL_TEXTURE_COMPARE_MODE", "GL_TEXTURE_COMPARE_FUNC", "GL_GENERATE_MIPMAP")
+LIMITS = ("GL_MAX_TEXTURE_UNITS", "GL_MAX_TEXTURE_COORDS", "GL_MAX_TEXTURE_SIZE", "GL_MAX_3D_TEXTURE_SIZE",
+          "GL_MAX_CUBE_MAP_TEXTURE_SIZE", "GL_MAX_TEXTURE_LOD_BIAS", "GL_MAX_TEXTURE_STACK_DEPTH")
+
+
+def _e(gl: GLModule, name: str) -> Any:
+    return getattr(gl, name)
+
+
+def unit_state(gl: GLModule, unit: int) -> dict[str, Any]:
+    """Everything glActiveTexture(GL_TEXTUREunit) selects, read through every query form."""
+    active = int(gl.glGetIntegerv(gl.GL_ACTIVE_TEXTURE))
+    gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+    state = {
+        "enables": {cap: gl.glIsEnabled(_e(gl, cap)) for cap in UNIT_ENABLES},
+        "enables_get": [get(gl, cap, "glGetIntegerv") for cap in UNIT_ENABLES],
+        "bindings": [get(gl, b, "glGetIntegerv") for b in BINDINGS],
+        "env_f": {p: gl.glGetTexEnvfv(gl.GL_TEXTURE_ENV, _e(gl, p)) for p in ENV_PNAMES},
+        "env_i": {p: gl.glGetTexEnviv(gl.GL_TEXTURE_ENV, _e(gl, p)) for p in ENV_PNAMES},
+        "lod_bias": [gl.glGetTexEnvfv(gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_LOD_BIAS),
+                     gl.glGetTexEnviv(gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_LOD_BIAS)],
+        "texgen": {f"{c}-{p}": [getter(_e(gl, c), _e(gl, p))
+                                for getter in (gl.glGetTexGenfv, gl.glGetTexGeniv, gl.glGetTexGendv)]
+                   for c in COORDS for p in TEXGEN_PNAMES},
+        "matrix": get(gl, "GL_TEXTURE_MATRIX"),
+        "stack_depth": get(gl, "GL_TEXTURE_STACK_DEPTH", "glGetIntegerv"),
+        "texcoords": get(gl, "GL_CURRENT_TEXTURE_COORDS"),
+        "texcoords_i": get(gl, "GL_CURRENT_TEXTURE_COORDS", "glGetIntegerv"),
+    }
+    gl.glActiveTexture(active)
+    return state
+
+
+def transpose_matrix(gl: GLModule) -> Any:
+    """GL_TRANSPOSE_TEXTURE_MATRIX of unit 2 (Mesa answers with unit 0's matrix)."""
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glTranslatef(1.0, 2.0, 3.0)
+    gl.glActiveTexture(gl.GL_TEXTURE2)
+    gl.glScalef(2.0, 4.0, 8.0)
+    return {"transpose": get(gl, "GL_TRANSPOSE_TEXTURE_MATRIX"), "matrix": get(gl, "GL_TEXTURE_MATRIX")}
+
+
+add_scene("texture_state-transpose_matrix", transpose_matrix, mesa_divergence=(
+    "Mesa 22.3's get table reads GL_TRANSPOSE_TEXTURE_MATRIX from TextureMatrixStack[0] whatever the "
+    "active unit (GL_TEXTURE_MATRIX is right)"))
+
+
+def transpose_matrix_unit0(gl: GLModule) -> Any:
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glTranslatef(1.0, 2.0, 3.0)
+    return {"transpose": get(gl, "GL_TRANSPOSE_TEXTURE_MATRIX"), "matrix": get(gl, "GL_TEXTURE_MATRIX")}
+
+
+add_scene("texture_state-transpose_matrix_unit0", transpose_matrix_unit0)
+
+
+def all_units(gl: GLModule) -> dict[str, Any]:
+    return {
+        "active": get(gl, "GL_ACTIVE_TEXTURE", "glGetIntegerv"),
+        "client_active": get(gl, "GL_CLIENT_ACTIVE_TEXTURE", "glGetIntegerv"),
+        "units": [unit_state(gl, unit) for unit in range(UNITS)],
+    }
+
+
+def some_units(gl: GLModule) -> dict[str, Any]:
+    """The active unit and units 0, 1 and 7 (cheaper than :func:`all_units`)."""
+    return {
+        "active": get(gl, "GL_ACTIVE_TEXTURE", "glGetIntegerv"),
+        "client_active": get(gl, "GL_CLIENT_ACTIVE_TEXTURE", "glGetIntegerv"),
+        "units": {unit: unit_state(gl, unit) for unit in (0, 1, 7)},
+    }
+
+
+def parameters(gl: GLModule, target: str) -> dict[str, Any]:
+    """Every parameter of the texture bound to ``target`` on the active unit, as floats and ints."""
+    t = _e(gl, target)
+    return {p: [gl.glGetTexParameterfv(t, _e(gl, p)), gl.glGetTexParameteriv(t, _e(gl, p))]
+            for p in PARAM_PNAMES}
+
+
+def all_parameters(gl: GLModule) -> dict[str, Any]:
+    return {target: parameters(gl, target) for target in TARGETS}
+
+
+def defaults(gl: GLModule) -> Any:
+    return {"limits": {name: get(gl, name, "glGetIntegerv") for name in LIMITS},
+            "lod_bias_limit": get(gl, "GL_MAX_TEXTURE_LOD_BIAS"),
+            "units": all_units(gl), "parameters": all_parameters(gl),
+            "coord_replace": [gl.glGetTexEnviv(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE)]}
+
+
+add_scene("texture_state-defaults", defaults)
+
+
+# --- setters -------------------------------------------------------------------------------------
+
+def set_unit_state(gl: GLModule, unit: int) -> None:
+    """Change every per-unit state of ``unit`` (exact float32 values), with glTexGen planes under a
+    non-identity modelview."""
+    gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glEnable(gl.GL_TEXTURE_GEN_S)
+    gl.glEnable(gl.GL_TEXTURE_GEN_Q)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 5 + unit)
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, 20 + unit)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_COMBINE)
+    gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.5, 0.25, 0.125, 1.0))
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, gl.GL_INTERPOLATE)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_ALPHA, gl.GL_SUBTRACT)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE0_RGB, gl.GL_PRIMARY_COLOR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE1_RGB, gl.GL_TEXTURE1)
+    gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_SOURCE2_ALPHA, gl.GL_PREVIOUS)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND0_RGB, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND2_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_RGB_SCALE, 4.0)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_ALPHA_SCALE, 2)
+    gl.glTexEnvf(gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_LOD_BIAS, -2.75)
+    gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+    gl.glTexGenf(gl.GL_R, gl.GL_TEXTURE_GEN_MODE, gl.GL_NORMAL_MAP)
+    gl.glTexGeniv(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, (gl.GL_REFLECTION_MAP,))
+    gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (1.5, -2.0, 0.25, 3.0))
+    gl.glTexGendv(gl.GL_Q, gl.GL_OBJECT_PLANE, (0.5, 0.5, 0.5, 0.5))
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glPushMatrix()
+    gl.glTranslatef(1.0, 2.0, 4.0)
+    gl.glScalef(2.0, 2.0, 0.5)
+    gl.glTexGenfv(gl.GL_T, gl.GL_EYE_PLANE, (1.0, 0.5, 0.25, 2.0))
+    gl.glTexGeniv(gl.GL_Q, gl.GL_EYE_PLANE, (1, 2, 3, 4))
+    gl.glPopMatrix()
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glTranslatef(0.5, float(unit), 0.0)
+    gl.glPushMatrix()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glMultiTexCoord4f(gl.GL_TEXTURE0 + unit, 0.5, 0.25, float(unit), 2.0)
+
+
+def setters(gl: GLModule) -> Any:
+    set_unit_state(gl, 3)
+    gl.glMultiTexCoord2i(gl.GL_TEXTURE5, 7, -3)
+    gl.glMultiTexCoord1dv(gl.GL_TEXTURE6, (1.5,))
+    gl.glMultiTexCoord3sv(gl.GL_TEXTURE7, (1, 2, 3))
+    gl.glTexCoord2f(0.75, 0.125)
+    gl.glClientActiveTexture(gl.GL_TEXTURE6)
+    return {"errors": errors(gl), "units": all_units(gl)}
+
+
+add_scene("texture_state-setters", setters)
+
+
+def parameter_setters(gl: GLModule) -> Any:
+    gl.glActiveTexture(gl.GL_TEXTURE2)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 3)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_R, gl.GL_CLAMP_TO_EDGE)
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_PRIORITY, 0.25)
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_LOD, -2.5)
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_LOD, 7.5)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BASE_LEVEL, 2)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_LEVEL, 9)
+    gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_LOD_BIAS, 1.5)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_DEPTH_TEXTURE_MODE, gl.GL_INTENSITY)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_GREATER)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+    gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.5, 1.5, -0.5, 0.25))
+    gl.glBindTexture(gl.GL_TEXTURE_3D, 4)
+    gl.glTexParameteriv(gl.GL_TEXTURE_3D, gl.GL_DEPTH_TEXTURE_MODE, (gl.GL_ALPHA,))
+    gl.glTexParameterf(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_PRIORITY, 2.0)
+    first = {"errors": errors(gl), "unit2": all_parameters(gl)}
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    return {**first, "unit0": all_parameters(gl)}
+
+
+add_scene("texture_state-parameters", parameter_setters)
+
+
+def priorities(gl: GLModule) -> Any:
+    names = [int(n) for n in gl.glGenTextures(3)]
+    for name in names[:2]:
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+    gl.glPrioritizeTextures(3, names, (0.25, 2.0, 0.5))
+    out: dict[str, Any] = {"errors": errors(gl)}
+    for name in names[:2]:
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+        out[f"priority{name - names[0]}"] = gl.glGetTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_PRIORITY)
+    resident = gl.glAreTexturesResident(names[:2])
+    out["resident"] = [int(v) for v in resident]
+    out["resident_errors"] = errors(gl)
+    gl.glAreTexturesResident(names)  # the third name was never bound: not a texture
+    out["unbound_errors"] = errors(gl)
+    gl.glAreTexturesResident([0])
+    out["zero_errors"] = errors(gl)
+    gl.glPrioritizeTextures(-1, names, (0.5, 0.5, 0.5))
+    out["negative_errors"] = errors(gl)
+    return out
+
+
+add_scene("texture_state-priorities", priorities)
+
+
+def unit_limits(gl: GLModule) -> Any:
+    """Texture matrix stacks are per unit: overflow on one leaves the others alone."""
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    found = []
+    for _ in range(10):
+        gl.glPushMatrix()
+        found.append(errors(gl))
+    gl.glActiveTexture(gl.GL_TEXTURE2)
+    gl.glPopMatrix()
+    found.append(errors(gl))
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    return {"errors": found, "units": some_units(gl)}
+
+
+add_scene("texture_state-matrix_stacks", unit_limits)
+
+
+# --- errors --------------------------------------------------------------------------------------
+
+def _after(call: Call, read: Call = some_units) -> SceneFunction:
+    def run(gl: GLModule) -> Any:
+        call(gl)
+        return {"errors": errors(gl), "state": read(gl)}
+
+    return run
+
+
+BAD_CALLS: dict[str, Call] = {
+    "glActiveTexture-unit8": lambda gl: gl.glActiveTexture(gl.GL_TEXTURE0 + 8),
+    "glActiveTexture-bad": lambda gl: gl.glActiveTexture(BAD_ENUM),
+    "glClientActiveTexture-unit8": lambda gl: gl.glClientActiveTexture(gl.GL_TEXTURE0 + 8),
+    "glMultiTexCoord2f-unit8": lambda gl: gl.glMultiTexCoord2f(gl.GL_TEXTURE0 + 8, 1.0, 2.0),
+    "glMultiTexCoord2f-bad": lambda gl: gl.glMultiTexCoord2f(BAD_ENUM, 1.0, 2.0),
+    "glTexGeni-bad_coord": lambda gl: gl.glTexGeni(BAD_ENUM, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR),
+    "glTexGeni-bad_pname": lambda gl: gl.glTexGeni(gl.GL_S, BAD_ENUM, gl.GL_OBJECT_LINEAR),
+    "glTexGeni-bad_mode": lambda gl: gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, BAD_ENUM),
+    "glTexGeni-r_sphere": lambda gl: gl.glTexGeni(gl.GL_R, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP),
+    "glTexGeni-q_sphere": lambda gl: gl.glTexGeni(gl.GL_Q, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP),
+    "glTexGeni-q_reflection": lambda gl: gl.glTexGeni(gl.GL_Q, gl.GL_TEXTURE_GEN_MODE, gl.GL_REFLECTION_MAP),
+    "glTexGeni-q_normal": lambda gl: gl.glTexGeni(gl.GL_Q, gl.GL_TEXTURE_GEN_MODE, gl.GL_NORMAL_MAP),
+    "glTexGenf-plane": lambda gl: gl.glTexGenf(gl.GL_S, gl.GL_OBJECT_PLANE, 1.0),
+    "glTexGenfv-bad_pname": lambda gl: gl.glTexGenfv(gl.GL_T, BAD_ENUM, (1.0, 2.0, 3.0, 4.0)),
+    "glTexEnvi-bad_target": lambda gl: gl.glTexEnvi(BAD_ENUM, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE),
+    "glTexEnvi-bad_pname": lambda gl: gl.glTexEnvi(gl.GL_TEXTURE_ENV, BAD_ENUM, gl.GL_REPLACE),
+    "glTexEnvi-bad_mode": lambda gl: gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, BAD_ENUM),
+    "glTexEnvi-bad_combine": lambda gl: gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, gl.GL_DECAL),
+    "glTexEnvi-dot3_alpha": lambda gl: gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_ALPHA, gl.GL_DOT3_RGB),
+    "glTexEnvi-bad_source": lambda gl: gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE0_RGB, gl.GL_TEXTURE_2D),
+    "glTexEnvi-source_unit8": lambda gl: gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE1_ALPHA,
+                                                       gl.GL_TEXTURE0 + 8),
+    "glTexEnvi-alpha_operand_color": lambda gl: gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND0_ALPHA,
+                                                              gl.GL_SRC_COLOR),
+    "glTexEnvi-bad_operand": lambda gl: gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND1_RGB, gl.GL_ONE),
+    "glTexEnvf-scale3": lambda gl: gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_RGB_SCALE, 3.0),
+    "glTexEnvf-scale0.5": lambda gl: gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_ALPHA_SCALE, 0.5),
+    "glTexEnvf-filter_pname": lambda gl: gl.glTexEnvf(gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_ENV_MODE,
+                                                       1.0),
+    "glTexEnvi-coord_replace2": lambda gl: gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, 2),
+    "glTexParameteri-bad_compare_mode": lambda gl: gl.glTexParameteri(
+        gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_MODE, gl.GL_LESS),
+    "glTexParameteri-bad_compare_func": lambda gl: gl.glTexParameteri(
+        gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_REPLACE),
+    "glTexParameteri-bad_depth_mode": lambda gl: gl.glTexParameteri(
+        gl.GL_TEXTURE_2D, gl.GL_DEPTH_TEXTURE_MODE, gl.GL_RGBA),
+    "glTexParameteri-negative_base": lambda gl: gl.glTexParameteri(
+        gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BASE_LEVEL, -1),
+    "glTexParameteri-negative_max": lambda gl: gl.glTexParameteri(
+        gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_LEVEL, -1),
+    "glTexParameteri-resident": lambda gl: gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_RESIDENT, 1),
+    "glTexParameteri-bad_target": lambda gl: gl.glTexParameteri(BAD_ENUM, gl.GL_TEXTURE_MIN_FILTER,
+                                                                 gl.GL_LINEAR),
+    "glTexParameteri-proxy_target": lambda gl: gl.glTexParameteri(gl.GL_PROXY_TEXTURE_2D,
+                                                                   gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR),
+}
+for _name, _call in BAD_CALLS.items():
+    add_scene(f"texture_state-error-{_name}", _after(_call))
+
+
+def _inside_begin(call: Call) -> SceneFunction:
+    def run(gl: GLModule) -> Any:
+        gl.glBegin(gl.GL_POINTS)
+        call(gl)
+        gl.glEnd()
+        return {"errors": errors(gl), "state": some_units(gl)}
+
+    return run
+
+
+INSIDE_BEGIN: dict[str, Call] = {
+    "glActiveTexture": lambda gl: gl.glActiveTexture(gl.GL_TEXTURE1),
+    "glTexGeni": lambda gl: gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR),
+    "glTexEnvi": lambda gl: gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE),
+    "glTexParameteri": lambda gl: gl.glTexParameteri(
+        gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR),
+    "glMultiTexCoord2f": lambda gl: gl.glMultiTexCoord2f(gl.GL_TEXTURE1, 0.5, 0.25),  # allowed
+}
+for _name, _call in INSIDE_BEGIN.items():
+    add_scene(f"texture_state-inside_begin-{_name}", _inside_begin(_call))
+
+
+# --- attribute groups ----------------------------------------------------------------------------
+
+def _push_pop(bits: tuple[str, ...]) -> SceneFunction:
+    def run(gl: GLModule) -> Any:
+        set_unit_state(gl, 1)
+        gl.glActiveTexture(gl.GL_TEXTURE2)
+        mask = 0
+        for bit in bits:
+            mask |= _e(gl, bit)
+        gl.glPushAttrib(mask)
+        set_unit_state(gl, 0)
+        set_unit_state(gl, 1)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_DECAL)
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, 1)
+        gl.glPopAttrib()
+        return {"errors": errors(gl), "units": all_units(gl),
+                "coord_replace": gl.glGetTexEnviv(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE)}
+
+    return run
+
+
+for _bits in (("GL_TEXTURE_BIT",), ("GL_ENABLE_BIT",), ("GL_TRANSFORM_BIT",), ("GL_POINT_BIT",),
+              ("GL_TEXTURE_BIT", "GL_ENABLE_BIT"),
+              ("GL_TEXTURE_BIT", "GL_ENABLE_BIT", "GL_TRANSFORM_BIT", "GL_POINT_BIT", "GL_LIGHTING_BIT")):
+    add_scene(f"texture_state-push_pop-{'+'.join(_bits)}", _push_pop(_bits))
+
+
+def bound_parameters_restored(gl: GLModule) -> Any:
+    """GL_TEXTURE_BIT restores the parameters of the objects bound on every unit."""
+    gl.glActiveTexture(gl.GL_TEXTURE3)
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, 9)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    gl.glPushAttrib(gl.GL_TEXTURE_BIT)
+    gl.glActiveTexture(gl.GL_TEXTURE3)
+    gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_NEVER)
+    gl.glPopAttrib()
+    gl.glActiveTexture(gl.GL_TEXTURE3)
+    return {"errors": errors(gl), "cube": parameters(gl, "GL_TEXTURE_CUBE_MAP")}
+
+
+add_scene("texture_state-push_pop-bound_parameters", bound_parameters_restored)
+
+
+# --- display lists -------------------------------------------------------------------------------
+
+def display_list(gl: GLModule) -> Any:
+    """Texture unit commands are compiled (glClientActiveTexture is not) and run at glCallList."""
+    gl.glNewList(1, gl.GL_COMPILE)
+    set_unit_state(gl, 2)
+    gl.glClientActiveTexture(gl.GL_TEXTURE4)  # client state: executes at once
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE)
+    gl.glEndList()
+    before = all_units(gl)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    gl.glCallList(1)
+    return {"errors": errors(gl), "before": before, "after": all_units(gl),
+            "parameters": parameters(gl, "GL_TEXTURE_2D")}
+
+
+add_scene("texture_state-display_list", display_list)
