@@ -24,8 +24,10 @@ from fixedgl.api.lighting import *
 from fixedgl.api.lists import *
 from fixedgl.api.matrix import *
 from fixedgl.api.occlusion import *
+from fixedgl.api.pixels import *
 from fixedgl.api.pyopengl_names import *
 from fixedgl.api.queries import *
+from fixedgl.api.raster_pos import *
 from fixedgl.api.render_mode import *
 from fixedgl.api.strings import *
 from fixedgl.api.textures import *

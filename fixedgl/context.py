@@ -29,6 +29,7 @@ from fixedgl.pipeline.state import (
     SelectionState,
     ViewportState,
 )
+from fixedgl.raster.pixel_state import PixelMapState, PixelTransferState, RasterPositionState
 from fixedgl.raster.rasterizer import Rasterizer
 from fixedgl.raster.state import (
     TEXTURE_UNIT_CAPABILITIES,
@@ -157,6 +158,11 @@ class Context:
         # Per texture unit: bindings, environment, coordinate generation (replaced as a whole).
         self.texture_units: tuple[TextureUnitState, ...] = (TextureUnitState(),) * MAX_TEXTURE_UNITS
         self.pixel_store = PixelStoreState()
+        # The raster position (GL_CURRENT_BIT) and pixel transfer, maps and zoom (GL_PIXEL_MODE_BIT),
+        # fixedgl.raster.pixel_state.
+        self.raster_position = RasterPositionState()
+        self.pixel_transfer = PixelTransferState()
+        self.pixel_maps = PixelMapState()
         self.textures = TextureObjects()
         # Evaluators (fixedgl.pipeline.evaluator_state): every map's control points, and the grids.
         self.eval_maps = EvaluatorMaps()

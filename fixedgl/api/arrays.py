@@ -8,7 +8,6 @@ specifies, and the list keeps the vertices.
 
 from __future__ import annotations
 
-from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -20,7 +19,7 @@ from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum, invalid_value
 from fixedgl.pipeline import reuse
-from fixedgl.pipeline.arrays import ARRAY_DTYPES, ArrayPointer, as_bytes
+from fixedgl.pipeline.arrays import ARRAY_DTYPES, CAPABILITY_ARRAYS, ArrayPointer, as_bytes, byte_offset
 from fixedgl.pipeline.batch import VertexBatch
 from fixedgl.pipeline.output import draw_batch
 
@@ -28,23 +27,42 @@ INDEX_TYPES = {gl.GL_UNSIGNED_BYTE: np.uint8, gl.GL_UNSIGNED_SHORT: np.uint16,
                gl.GL_UNSIGNED_INT: np.uint32}
 
 
+def pointer_source(ctx: Context, call: str, data: Any, dtype: np.dtype) -> dict[str, Any]:
+    """Where an array's elements are: with a buffer bound to GL_ARRAY_BUFFER, ``data`` is a byte
+    offset into it; else the caller's memory (a ``None`` / 0 pointer: no memory)."""
+    buffer = ctx.buffer_bindings.array
+    offset = byte_offset(call, data)
+    if buffer is not None:
+        if offset is None:
+            raise TypeError(f"{call}: a buffer is bound to GL_ARRAY_BUFFER, so the pointer is a byte offset "
+                            f"(an int, None or c_void_p), got {type(data).__name__}")
+        return {"buffer": buffer, "offset": offset, "client_data": None}
+    if offset == 0:
+        return {"buffer": None, "offset": 0, "client_data": None}
+    if offset is not None:
+        raise TypeError(f"{call}: an address ({offset}) needs a buffer bound to GL_ARRAY_BUFFER; pass the "
+                        "array itself")
+    return {"buffer": None, "offset": 0, "client_data": as_bytes(call, data, dtype)}
+
+
 def _set_pointer(ctx: Context, call: str, which: str, size: int, sizes: tuple[int, ...],
                  type_: int, types: tuple[int, ...], stride: int, data: Any) -> None:
+    """Validate as Mesa does (stride, then type, then size), then replace the array's pointer."""
+    if stride < 0:
+        raise invalid_value(f"{call}: negative stride {stride}")
     if type_ not in types:
         raise invalid_enum(f"{call}: {type_!r} is not an allowed array type")
     if size not in sizes:
         raise invalid_value(f"{call}: size {size} is not one of {sizes}")
-    if stride < 0:
-        raise invalid_value(f"{call}: negative stride {stride}")
-    pointer: ArrayPointer = getattr(ctx.arrays, which)
-    raw = as_bytes(call, data, ARRAY_DTYPES[type_])
-    setattr(ctx.arrays, which, replace(pointer, size=size, type=convert.named(type_, types),
-                                       stride=stride, data=raw))
+    source = pointer_source(ctx, call, data, ARRAY_DTYPES[type_])
+    ctx.arrays.replace(which, size=size, type=convert.named(type_, types), stride=stride, **source)
 
 
 ALL_TYPES = tuple(ARRAY_DTYPES)
 VERTEX_TYPES = (gl.GL_SHORT, gl.GL_INT, gl.GL_FLOAT, gl.GL_DOUBLE)
 NORMAL_TYPES = (gl.GL_BYTE, gl.GL_SHORT, gl.GL_INT, gl.GL_FLOAT, gl.GL_DOUBLE)
+FOG_COORD_TYPES = (gl.GL_FLOAT, gl.GL_DOUBLE)
+INDEX_ARRAY_TYPES = (gl.GL_UNSIGNED_BYTE, gl.GL_SHORT, gl.GL_INT, gl.GL_FLOAT, gl.GL_DOUBLE)
 
 
 @entry_point(listable=False)
@@ -67,6 +85,48 @@ def glColorPointer(ctx: Context, size: int, type: int, stride: int, pointer: Any
 def glTexCoordPointer(ctx: Context, size: int, type: int, stride: int, pointer: Any) -> None:
     _set_pointer(ctx, "glTexCoordPointer", "texcoord", int(size), (1, 2, 3, 4), type, VERTEX_TYPES,
                  int(stride), pointer)
+
+
+@entry_point(listable=False)
+def glSecondaryColorPointer(ctx: Context, size: int, type: int, stride: int, pointer: Any) -> None:
+    """Size 3 as GL 2.1 specifies, or 4 as Mesa also accepts (the alpha is not used)."""
+    _set_pointer(ctx, "glSecondaryColorPointer", "secondary_color", int(size), (3, 4), type, ALL_TYPES,
+                 int(stride), pointer)
+
+
+@entry_point(listable=False)
+def glFogCoordPointer(ctx: Context, type: int, stride: int, pointer: Any) -> None:
+    _set_pointer(ctx, "glFogCoordPointer", "fog_coord", 1, (1,), type, FOG_COORD_TYPES, int(stride), pointer)
+
+
+@entry_point(listable=False)
+def glIndexPointer(ctx: Context, type: int, stride: int, pointer: Any) -> None:
+    _set_pointer(ctx, "glIndexPointer", "index", 1, (1,), type, INDEX_ARRAY_TYPES, int(stride), pointer)
+
+
+@entry_point(listable=False)
+def glEdgeFlagPointer(ctx: Context, stride: int, pointer: Any) -> None:
+    """Edge flags are GLboolean (one unsigned byte each)."""
+    _set_pointer(ctx, "glEdgeFlagPointer", "edge_flag", 1, (1,), gl.GL_UNSIGNED_BYTE, (gl.GL_UNSIGNED_BYTE,),
+                 int(stride), pointer)
+
+
+# glGetPointerv's pnames and the array each names.
+POINTER_PNAMES = {
+    gl.GL_VERTEX_ARRAY_POINTER: "vertex", gl.GL_NORMAL_ARRAY_POINTER: "normal",
+    gl.GL_COLOR_ARRAY_POINTER: "color", gl.GL_SECONDARY_COLOR_ARRAY_POINTER: "secondary_color",
+    gl.GL_FOG_COORD_ARRAY_POINTER: "fog_coord", gl.GL_INDEX_ARRAY_POINTER: "index",
+    gl.GL_TEXTURE_COORD_ARRAY_POINTER: "texcoord", gl.GL_EDGE_FLAG_ARRAY_POINTER: "edge_flag",
+}
+
+
+@entry_point(listable=False)
+def glGetPointerv(ctx: Context, pname: int) -> np.uint64:
+    """An array's pointer as PyOpenGL 3.1+/4.0 returns it: a numpy uint64, the byte offset for an
+    array in a buffer object, else the address of the memory the array reads (0: none)."""
+    if pname not in POINTER_PNAMES:
+        raise invalid_enum(f"glGetPointerv: {pname!r} is not an array pointer")
+    return np.uint64(getattr(ctx.arrays, POINTER_PNAMES[pname]).pointer)
 
 
 def _typed_pointer(name: str, which: str, gl_type: int, dtype: type, sizes: tuple[int, ...]) -> Any:
@@ -93,21 +153,20 @@ TYPED_POINTERS = {
 globals().update(TYPED_POINTERS)
 
 
-def _client_pointer(ctx: Context, array: int) -> ArrayPointer:
-    pointers = ctx.arrays.by_capability()
-    if array not in pointers:
+def _client_array(array: int) -> str:
+    if array not in CAPABILITY_ARRAYS:
         raise invalid_enum(f"{array!r} is not a client array")
-    return pointers[array]
+    return CAPABILITY_ARRAYS[array]
 
 
 @entry_point(listable=False)
 def glEnableClientState(ctx: Context, array: int) -> None:
-    _client_pointer(ctx, array).enabled = True
+    ctx.arrays.replace(_client_array(array), enabled=True)
 
 
 @entry_point(listable=False)
 def glDisableClientState(ctx: Context, array: int) -> None:
-    _client_pointer(ctx, array).enabled = False
+    ctx.arrays.replace(_client_array(array), enabled=False)
 
 
 def array_batch(ctx: Context, mode: int, indices: np.ndarray) -> VertexBatch:
@@ -116,7 +175,7 @@ def array_batch(ctx: Context, mode: int, indices: np.ndarray) -> VertexBatch:
 
     def attribute(pointer: ArrayPointer, default: tuple[float, ...], width: int) -> np.ndarray:
         constant = np.broadcast_to(np.asarray(default, dtype=np.float64), (count, width))
-        if not pointer.enabled or pointer.data is None:
+        if not pointer.readable:
             return constant  # a read-only view: one value for every vertex
         values = pointer.read(indices)
         if values.shape[1] == width:
@@ -125,8 +184,8 @@ def array_batch(ctx: Context, mode: int, indices: np.ndarray) -> VertexBatch:
         filled[:, :values.shape[1]] = values
         return filled
 
-    edge = (arrays.edge_flag.read(indices)[:, 0] != 0 if arrays.edge_flag.enabled and arrays.edge_flag.data
-            is not None else np.full(count, current.edge_flag))
+    edge = (arrays.edge_flag.read(indices)[:, 0] != 0 if arrays.edge_flag.readable
+            else np.full(count, current.edge_flag))
     return VertexBatch(
         mode=mode,
         positions=attribute(arrays.vertex, (0.0, 0.0, 0.0, 1.0), 4),
@@ -169,13 +228,23 @@ def glDrawArrays(ctx: Context, mode: int, first: int, count: int) -> None:
     _draw(ctx, mode, np.arange(first, first + count), first)
 
 
-def _indices(call: str, count: int, type_: int, indices: Any) -> np.ndarray:
+def _indices(ctx: Context, call: str, count: int, type_: int, indices: Any) -> np.ndarray:
+    """The element indices: from the buffer bound to GL_ELEMENT_ARRAY_BUFFER (``indices`` is then a
+    byte offset into it), else from ``indices`` itself."""
     if type_ not in INDEX_TYPES:
         raise invalid_enum(f"{call}: {type_!r} is not GL_UNSIGNED_BYTE, _SHORT or _INT")
     if count < 0:
         raise invalid_value(f"{call}: negative count {count}")
-    raw = as_bytes(call, indices, np.dtype(INDEX_TYPES[type_]))
-    values = raw.view(INDEX_TYPES[type_])
+    dtype = np.dtype(INDEX_TYPES[type_])
+    buffer = ctx.buffer_bindings.element_array
+    if buffer is not None:
+        offset = byte_offset(call, indices)
+        if offset is None:
+            raise TypeError(f"{call}: a buffer is bound to GL_ELEMENT_ARRAY_BUFFER: indices is a byte offset")
+        raw = buffer.data[offset:offset + count * dtype.itemsize]
+    else:
+        raw = as_bytes(call, indices, dtype)
+    values = raw[:len(raw) // dtype.itemsize * dtype.itemsize].view(dtype)
     if len(values) < count:
         raise ValueError(f"{call}: {count} indices requested, {len(values)} given")
     return values[:count].astype(np.intp)
@@ -184,7 +253,7 @@ def _indices(call: str, count: int, type_: int, indices: Any) -> np.ndarray:
 @entry_point(listable=False)
 def glDrawElements(ctx: Context, mode: int, count: int, type: int, indices: Any) -> None:
     mode = primitive_mode(mode)
-    _draw(ctx, mode, _indices("glDrawElements", int(count), type, indices))
+    _draw(ctx, mode, _indices(ctx, "glDrawElements", int(count), type, indices))
 
 
 @entry_point(listable=False)
@@ -193,19 +262,67 @@ def glDrawRangeElements(ctx: Context, mode: int, start: int, end: int, count: in
     mode = primitive_mode(mode)
     if end < start:
         raise invalid_value(f"glDrawRangeElements: end {end} < start {start}")
-    _draw(ctx, mode, _indices("glDrawRangeElements", int(count), type, indices))
+    _draw(ctx, mode, _indices(ctx, "glDrawRangeElements", int(count), type, indices))
+
+
+def _draw_count(call: str, primcount: Any) -> int:
+    count = convert.integer(call, primcount)
+    if count < 0:
+        raise invalid_value(f"{call}: negative primcount {count}")
+    return count
+
+
+@entry_point(listable=False)
+def glMultiDrawArrays(ctx: Context, mode: int, first: Any, count: Any, primcount: Any) -> None:
+    """glDrawArrays(mode, first[i], count[i]) for each i < primcount, each its own primitive."""
+    mode = primitive_mode(mode)
+    draws = _draw_count("glMultiDrawArrays", primcount)
+    firsts = convert.numeric_array("glMultiDrawArrays", first).astype(np.int64).reshape(-1)[:draws]
+    counts = convert.numeric_array("glMultiDrawArrays", count).astype(np.int64).reshape(-1)[:draws]
+    if len(firsts) < draws or len(counts) < draws:
+        raise ValueError(f"glMultiDrawArrays: {draws} draws need {draws} firsts and counts")
+    if (counts < 0).any() or (firsts < 0).any():
+        raise invalid_value("glMultiDrawArrays: every first and count must be >= 0")
+    for start, n in zip(firsts.tolist(), counts.tolist()):
+        _draw(ctx, mode, np.arange(start, start + n), start)
+
+
+@entry_point(listable=False)
+def glMultiDrawElements(ctx: Context, mode: int, count: Any, type: int, indices: Any, primcount: Any) -> None:
+    """glDrawElements(mode, count[i], type, indices[i]) for each i < primcount."""
+    mode = primitive_mode(mode)
+    draws = _draw_count("glMultiDrawElements", primcount)
+    counts = convert.numeric_array("glMultiDrawElements", count).astype(np.int64).reshape(-1)[:draws]
+    if len(counts) < draws:
+        raise ValueError(f"glMultiDrawElements: {draws} draws need {draws} counts")
+    if (counts < 0).any():
+        raise invalid_value("glMultiDrawElements: every count must be >= 0")
+    lists = list(indices) if isinstance(indices, (list, tuple)) else [indices[i] for i in range(draws)]
+    if len(lists) < draws:
+        raise ValueError(f"glMultiDrawElements: {draws} draws need {draws} index arrays")
+    elements = [_indices(ctx, "glMultiDrawElements", int(n), type, lists[i]) for i, n in enumerate(counts)]
+    for values in elements:
+        _draw(ctx, mode, values)
 
 
 @entry_point(inside_begin=True, listable=False)
 def glArrayElement(ctx: Context, i: int) -> None:
     """Inside glBegin/glEnd: one vertex from element ``i`` of the enabled arrays."""
-    batch = array_batch(ctx, ctx.begin_mode or gl.GL_POINTS, np.array([convert.integer("glArrayElement", i)]))
+    i = convert.integer("glArrayElement", i)
+    batch = array_batch(ctx, ctx.begin_mode or gl.GL_POINTS, np.array([i]))
     arrays = ctx.arrays
     changes: dict[str, Any] = {}
     if arrays.normal.enabled:
         changes["normal"] = tuple(batch.normals[0])
     if arrays.texcoord.enabled:
         changes["texture_coords"] = tuple(batch.texcoords[0])
+    element = np.array([i], dtype=np.intp)
+    if arrays.secondary_color.readable:
+        changes["secondary_color"] = (*arrays.secondary_color.read(element)[0], 1.0)
+    if arrays.fog_coord.readable:
+        changes["fog_coord"] = float(arrays.fog_coord.read(element)[0, 0])
+    if arrays.index.readable:
+        changes["index"] = float(arrays.index.read(element)[0, 0])
     if changes:
         ctx.current = ctx.current._replace(**changes)
     if arrays.color.enabled:
@@ -235,22 +352,50 @@ def glInterleavedArrays(ctx: Context, format: int, stride: int, pointer: Any) ->
     if stride < 0:
         raise invalid_value(f"glInterleavedArrays: negative stride {stride}")
     tex, colors, color_type, has_normal, vertex = INTERLEAVED[format]
-    raw = as_bytes("glInterleavedArrays", pointer, np.dtype(np.float32))
+    source = pointer_source(ctx, "glInterleavedArrays", pointer, np.dtype(np.float32))
     color_bytes = colors if color_type == gl.GL_UNSIGNED_BYTE else 4 * colors
     sizes = (4 * tex, color_bytes, 12 * has_normal, 4 * vertex)
     stride = stride or sum(sizes)
     offsets = np.cumsum((0, *sizes[:-1]))
-    arrays = ctx.arrays
-    layout = ((arrays.texcoord, tex, gl.GL_FLOAT), (arrays.color, colors, color_type),
-              (arrays.normal, 3 if has_normal else 0, gl.GL_FLOAT), (arrays.vertex, vertex, gl.GL_FLOAT))
-    for (pointer_state, size, type_), offset in zip(layout, offsets):
-        pointer_state.enabled = size > 0
-        if size:
-            pointer_state.size, pointer_state.type, pointer_state.stride = size, type_, stride
-            pointer_state.data = raw[int(offset):]
-    arrays.edge_flag.enabled = False
+    layout = (("texcoord", tex, gl.GL_FLOAT), ("color", colors, color_type),
+              ("normal", 3 if has_normal else 0, gl.GL_FLOAT), ("vertex", vertex, gl.GL_FLOAT))
+    for (which, size, type_), offset in zip(layout, offsets):
+        if not size:
+            ctx.arrays.replace(which, enabled=False)
+            continue
+        client = source["client_data"]
+        ctx.arrays.replace(which, enabled=True, size=size, type=type_, stride=stride, buffer=source["buffer"],
+                           offset=source["offset"] + int(offset),
+                           client_data=None if client is None else client[int(offset):])
+    for which in ("edge_flag", "index"):  # as Mesa: the secondary color and fog arrays stay as they are
+        ctx.arrays.replace(which, enabled=False)
+
+
+def _array_query(which: str, field: str) -> Any:
+    return (lambda c: getattr(getattr(c.arrays, which), field)), "exact"
+
+
+# Array state (GL 2.1 tables 6.6-6.9): enables, sizes, types, strides and buffer bindings.
+ARRAY_PNAMES = {"VERTEX": "vertex", "NORMAL": "normal", "COLOR": "color",
+                "SECONDARY_COLOR": "secondary_color", "FOG_COORD": "fog_coord", "INDEX": "index",
+                "TEXTURE_COORD": "texcoord", "EDGE_FLAG": "edge_flag"}
+SIZED_ARRAYS = ("VERTEX", "COLOR", "SECONDARY_COLOR", "TEXTURE_COORD")
+QUERIES = {
+    **{getattr(gl, f"GL_{label}_ARRAY"): _array_query(which, "enabled")
+       for label, which in ARRAY_PNAMES.items()},
+    **{getattr(gl, f"GL_{label}_ARRAY_STRIDE"): _array_query(which, "stride")
+       for label, which in ARRAY_PNAMES.items()},
+    **{getattr(gl, f"GL_{label}_ARRAY_TYPE"): _array_query(which, "type")
+       for label, which in ARRAY_PNAMES.items() if label != "EDGE_FLAG"},
+    **{getattr(gl, f"GL_{label}_ARRAY_SIZE"): _array_query(ARRAY_PNAMES[label], "size")
+       for label in SIZED_ARRAYS},
+    **{getattr(gl, f"GL_{label}_ARRAY_BUFFER_BINDING"): _array_query(which, "buffer_name")
+       for label, which in ARRAY_PNAMES.items()},
+}
 
 
 __all__ = ["glArrayElement", "glColorPointer", "glDisableClientState", "glDrawArrays", "glDrawElements",
-           "glDrawRangeElements", "glEnableClientState", "glInterleavedArrays", "glNormalPointer",
+           "glDrawRangeElements", "glEdgeFlagPointer", "glEnableClientState", "glFogCoordPointer",
+           "glGetPointerv", "glIndexPointer", "glInterleavedArrays", "glMultiDrawArrays",
+           "glMultiDrawElements", "glNormalPointer", "glSecondaryColorPointer",
            "glTexCoordPointer", "glVertexPointer", *TYPED_POINTERS]

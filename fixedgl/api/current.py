@@ -1,4 +1,5 @@
-"""glColor*, glNormal3*, glTexCoord*: the current vertex attributes, in every GL type.
+"""glColor*, glSecondaryColor3*, glNormal3*, glTexCoord*, glFogCoord*, glIndex*: the current
+vertex attributes, in every GL type.
 
 Integer components map to floats as GL specifies (Table 2.9): signed types by
 ``(2c + 1) / (2^b - 1)``, unsigned by ``c / (2^b - 1)``. Each variant is one small function
@@ -10,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+from fixedgl import constants as gl
 from fixedgl import convert
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
@@ -73,10 +75,43 @@ def _variants(prefix: str, sizes: tuple[int, ...], kinds: tuple[str, ...], norma
     return functions
 
 
-# Colors and normals given as integers are normalized; texture coordinates are not.
+def _store_secondary_color(ctx: Context, rgb: tuple[float, ...]) -> None:
+    """The secondary color's alpha is always 1 (GL 2.1 section 2.7)."""
+    ctx.current = ctx.current._replace(secondary_color=(*rgb, 1.0))
+
+
+def _store_fog_coord(ctx: Context, coord: tuple[float, ...]) -> None:
+    ctx.current = ctx.current._replace(fog_coord=coord[0])
+
+
+def _store_index(ctx: Context, index: tuple[float, ...]) -> None:
+    """The current color index: stored as given (an RGBA context keeps it, unused, as Mesa)."""
+    ctx.current = ctx.current._replace(index=index[0])
+
+
+def _single_variants(prefix: str, kinds: tuple[str, ...],
+                     store: Callable[[Context, tuple[float, ...]], None]) -> dict[str, Callable[..., None]]:
+    """glFogCoord / glIndex: one value, no size in the name (glFogCoordf, glIndexsv ...)."""
+    return {f"{prefix}{kind}{'v' * vector_form}": _make(f"{prefix}{kind}{'v' * vector_form}", 1, kind,
+                                                        vector_form, False, store)
+            for kind in kinds for vector_form in (False, True)}
+
+
+# Colors and normals given as integers are normalized; texture coordinates, fog coordinates
+# and color indexes are not.
 COLOR_FUNCTIONS = _variants("glColor", (3, 4), ALL_KINDS, True, _store_color)
+SECONDARY_COLOR_FUNCTIONS = _variants("glSecondaryColor", (3,), ALL_KINDS, True, _store_secondary_color)
 NORMAL_FUNCTIONS = _variants("glNormal", (3,), ("b", "s", "i", "f", "d"), True, _store_normal)
 TEXCOORD_FUNCTIONS = _variants("glTexCoord", (1, 2, 3, 4), ("s", "i", "f", "d"), False, _store_texcoord)
+FOG_COORD_FUNCTIONS = _single_variants("glFogCoord", FLOAT_KINDS, _store_fog_coord)
+INDEX_FUNCTIONS = _single_variants("glIndex", ("s", "i", "f", "d", "ub"), _store_index)
 
-globals().update(COLOR_FUNCTIONS, **NORMAL_FUNCTIONS, **TEXCOORD_FUNCTIONS)
-__all__ = sorted([*COLOR_FUNCTIONS, *NORMAL_FUNCTIONS, *TEXCOORD_FUNCTIONS])
+globals().update(COLOR_FUNCTIONS, **SECONDARY_COLOR_FUNCTIONS, **NORMAL_FUNCTIONS, **TEXCOORD_FUNCTIONS,
+                 **FOG_COORD_FUNCTIONS, **INDEX_FUNCTIONS)
+__all__ = sorted([*COLOR_FUNCTIONS, *SECONDARY_COLOR_FUNCTIONS, *NORMAL_FUNCTIONS, *TEXCOORD_FUNCTIONS,
+                  *FOG_COORD_FUNCTIONS, *INDEX_FUNCTIONS])
+
+QUERIES = {
+    gl.GL_CURRENT_FOG_COORD: ((lambda c: c.current.fog_coord), "rounded"),
+    gl.GL_CURRENT_INDEX: ((lambda c: c.current.index), "rounded"),
+}

@@ -18,7 +18,7 @@ import numpy as np
 from fixedgl import constants as gl
 from fixedgl import convert
 from fixedgl import extensions as ext
-from fixedgl.api import accum, fog, framebuffer, hints, rasterization, stencil
+from fixedgl.api import accum, fog, framebuffer, hints, pixels, raster_pos, rasterization, stencil
 from fixedgl.api.arrays import QUERIES as ARRAY_QUERIES
 from fixedgl.api.buffers import QUERIES as BUFFER_QUERIES
 from fixedgl.api.client_attrib import QUERIES as CLIENT_ATTRIB_QUERIES
@@ -172,7 +172,8 @@ AREA_QUERIES: tuple[dict[int, tuple[Reader, str]], ...] = (
     EVALUATOR_QUERIES,
     ARRAY_QUERIES, BUFFER_QUERIES, CLIENT_ATTRIB_QUERIES, CURRENT_QUERIES, TEXTURE_QUERIES,
     MULTITEXTURE_QUERIES,
-    hints.QUERIES, fog.QUERIES, stencil.QUERIES, accum.QUERIES, framebuffer.QUERIES, rasterization.QUERIES)
+    hints.QUERIES, fog.QUERIES, stencil.QUERIES, accum.QUERIES, framebuffer.QUERIES, rasterization.QUERIES,
+    pixels.QUERIES, raster_pos.QUERIES)
 for _table in AREA_QUERIES:
     QUERIES.update(_table)
 
