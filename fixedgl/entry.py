@@ -37,7 +37,8 @@ class EntryPoint:
     calling it runs it on the current context (recording it when a list is being compiled)."""
 
     def __init__(self, impl: Callable[..., Any], inside_begin: bool, on_error: Any,
-                 reports_pending: bool, listable: bool) -> None:
+                 reports_pending: bool, listable: bool,
+                 record: Callable[[tuple[Any, ...]], tuple[Any, ...]] | None = None) -> None:
         functools.update_wrapper(self, impl)
         del self.__wrapped__  # the public signature is the one without ctx
         signature = inspect.signature(impl)
@@ -47,6 +48,7 @@ class EntryPoint:
         self.on_error = on_error
         self.reports_pending = reports_pending
         self.listable = listable
+        self.record = record
 
     def __repr__(self) -> str:
         return f"<GL function {self.__name__}>"
@@ -58,7 +60,8 @@ class EntryPoint:
         ctx = current_context()
         compiling = ctx.lists.compiling
         if compiling is not None and self.listable:
-            compiling.commands.append((self, tuple(_frozen(a) for a in args)))
+            recorded = self.record(args) if self.record else tuple(_frozen(a) for a in args)
+            compiling.commands.append((self, recorded))
             if compiling.mode == gl.GL_COMPILE:
                 return None
         return self.execute(ctx, args)
@@ -80,7 +83,7 @@ class EntryPoint:
 
 def entry_point(
     *, inside_begin: bool = False, on_error: Any = None, reports_pending: bool = False,
-    listable: bool = True,
+    listable: bool = True, record: Callable[[tuple[Any, ...]], tuple[Any, ...]] | None = None,
 ) -> Callable[[F], EntryPoint]:
     """Make ``impl(ctx, *args)`` a public GL function.
 
@@ -89,9 +92,11 @@ def entry_point(
     ``reports_pending``: raise errors recorded inside glBegin/glEnd after this call (glEnd).
     ``listable``: whether a display list being compiled records the command (GL 2.1 section
     5.4 lists those that execute immediately instead: queries, client state, list management).
+    ``record``: the arguments a display list keeps, from the call's (default: copies of them);
+    for commands whose list entry holds data taken at compile time in a form of its own (glMap*).
     """
 
     def decorate(impl: F) -> EntryPoint:
-        return EntryPoint(impl, inside_begin, on_error, reports_pending, listable)
+        return EntryPoint(impl, inside_begin, on_error, reports_pending, listable, record)
 
     return decorate
