@@ -136,7 +136,7 @@ def _restore_point(ctx: Context, saved: tuple[Any, tuple[bool, ...]]) -> None:
 
 
 GROUPS: dict[int, AttribGroup] = {
-    gl.GL_CURRENT_BIT: AttribGroup(lambda ctx: ctx.current, _set_attr("current")),
+    gl.GL_CURRENT_BIT: AttribGroup(*_set_attrs("current", "raster_position")),
     gl.GL_ENABLE_BIT: AttribGroup(*_enables(None)),
     gl.GL_LIGHTING_BIT: _with_enables(LIGHTING_CAPABILITIES, lambda ctx: ctx.lighting,
                                     _restore_lighting),
@@ -161,7 +161,7 @@ GROUPS: dict[int, AttribGroup] = {
     gl.GL_ACCUM_BUFFER_BIT: AttribGroup(*_set_attrs("accum")),
     gl.GL_MULTISAMPLE_BIT: _with_enables(MULTISAMPLE_CAPABILITIES, *_set_attrs("multisample")),
     gl.GL_POLYGON_STIPPLE_BIT: AttribGroup(*_set_attrs("polygon_stipple")),  # the enable is not in it
-    gl.GL_PIXEL_MODE_BIT: AttribGroup(*_set_attrs("read_buffer")),
+    gl.GL_PIXEL_MODE_BIT: AttribGroup(*_set_attrs("read_buffer", "pixel_transfer", "pixel_maps")),
 }
 
 

@@ -1,12 +1,16 @@
 """Framebuffer and per-fragment state: glClear*, glColorMask, glAlphaFunc, glDepthFunc, glDepthMask,
-glScissor, glBlendFunc, glBlendColor, glPointSize, glLineWidth, glReadPixels, glPixelStore*,
-glFlush, glFinish.
+glScissor, glBlendFunc[Separate], glBlendEquation[Separate], glBlendColor, glLogicOp, glDrawBuffer,
+glReadBuffer, glIndexMask, glClearIndex, glSampleCoverage, glPointSize, glLineWidth,
+glPixelStore*, glFlush, glFinish.
 
-glReadPixels returns what PyOpenGL returns by default: ``bytes`` for GL_UNSIGNED_BYTE
-(``OpenGL.UNSIGNED_BYTE_IMAGES_AS_STRING``), otherwise a numpy array of shape
-(width, height[, components]) holding the rows bottom first in C order (PyOpenGL's layout:
-reshape to (height, width, components) for an image). Like PyOpenGL it sets GL_PACK_ALIGNMENT
-to 1 first, so rows are tightly packed.
+The context is single-buffered with one RGBA color buffer; the buffers glDrawBuffer and
+glReadBuffer accept are those Mesa's OSMesa context accepts (its framebuffer has front-left and
+back-left color buffers; fixedgl draws every one of them into its color buffer), the stereo
+right and aux buffers are GL_INVALID_OPERATION. Color index state (glIndexMask, glClearIndex) is
+kept and queried as an RGBA context keeps it; it changes no pixel. glSampleCoverage is state only
+(the framebuffer has no sample buffers).
+
+glReadPixels is in :mod:`fixedgl.api.pixels`.
 """
 
 from __future__ import annotations
@@ -14,21 +18,20 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
-import numpy as np
-
 from fixedgl import constants as gl
 from fixedgl import convert, frames
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum, invalid_operation, invalid_value
-from fixedgl.raster import pixels
 from fixedgl.raster.framebuffer import Framebuffer
 from fixedgl.raster.rasterizer import Rasterizer
 
 __all__ = [
-    "glAlphaFunc", "glBlendColor", "glBlendFunc", "glClear", "glClearColor", "glClearDepth", "glColorMask",
-    "glDepthFunc", "glDepthMask", "glFinish", "glFlush", "glLineWidth", "glPixelStoref",
-    "glPixelStorei", "glPointSize", "glReadPixels", "glScissor",
+    "glAlphaFunc", "glBlendColor", "glBlendEquation", "glBlendEquationSeparate", "glBlendFunc",
+    "glBlendFuncSeparate", "glClear", "glClearColor", "glClearDepth", "glClearIndex", "glColorMask",
+    "glDepthFunc", "glDepthMask", "glDrawBuffer", "glFinish", "glFlush", "glIndexMask", "glLineWidth",
+    "glLogicOp", "glPixelStoref", "glPixelStorei", "glPointSize", "glReadBuffer",
+    "glSampleCoverage", "glScissor",
 ]
 
 CLEARABLE = (gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT
@@ -41,6 +44,18 @@ BLEND_FACTORS = (
     gl.GL_ONE_MINUS_DST_ALPHA, gl.GL_CONSTANT_COLOR, gl.GL_ONE_MINUS_CONSTANT_COLOR,
     gl.GL_CONSTANT_ALPHA, gl.GL_ONE_MINUS_CONSTANT_ALPHA, gl.GL_SRC_ALPHA_SATURATE,
 )
+BLEND_EQUATIONS = (gl.GL_FUNC_ADD, gl.GL_FUNC_SUBTRACT, gl.GL_FUNC_REVERSE_SUBTRACT, gl.GL_MIN, gl.GL_MAX)
+LOGIC_OPS = (
+    gl.GL_CLEAR, gl.GL_AND, gl.GL_AND_REVERSE, gl.GL_COPY, gl.GL_AND_INVERTED, gl.GL_NOOP, gl.GL_XOR,
+    gl.GL_OR, gl.GL_NOR, gl.GL_EQUIV, gl.GL_INVERT, gl.GL_OR_REVERSE, gl.GL_COPY_INVERTED,
+    gl.GL_OR_INVERTED, gl.GL_NAND, gl.GL_SET,
+)
+# Color buffers of the window: those the context has, and those it lacks (GL_INVALID_OPERATION).
+DRAW_BUFFERS = (gl.GL_NONE, gl.GL_FRONT, gl.GL_FRONT_LEFT, gl.GL_LEFT, gl.GL_FRONT_AND_BACK, gl.GL_BACK,
+                gl.GL_BACK_LEFT)
+ABSENT_BUFFERS = frozenset({gl.GL_FRONT_RIGHT, gl.GL_BACK_RIGHT, gl.GL_RIGHT, gl.GL_AUX0, gl.GL_AUX1,
+                            gl.GL_AUX2, gl.GL_AUX3})
+COLOR_ATTACHMENTS = range(0x8CE0, 0x8D00)  # GL_COLOR_ATTACHMENT0..31: a framebuffer object's
 PIXEL_STORE = {
     gl.GL_PACK_ALIGNMENT: "pack_alignment", gl.GL_UNPACK_ALIGNMENT: "unpack_alignment",
     gl.GL_PACK_ROW_LENGTH: "pack_row_length", gl.GL_UNPACK_ROW_LENGTH: "unpack_row_length",
@@ -86,10 +101,15 @@ def glClear(ctx: Context, mask: int) -> None:
     if not isinstance(raster, Rasterizer):
         return
     region = raster.region()
-    if bits & gl.GL_COLOR_BUFFER_BIT:
-        raster.framebuffer.clear_color(ctx.color_buffer.clear_color, ctx.color_buffer.color_mask, region)
+    framebuffer = raster.framebuffer
+    if bits & gl.GL_COLOR_BUFFER_BIT and ctx.color_buffer.draw_buffer != gl.GL_NONE:
+        framebuffer.clear_color(ctx.color_buffer.clear_color, ctx.color_buffer.color_mask, region)
     if bits & gl.GL_DEPTH_BUFFER_BIT and ctx.depth_buffer.mask:
-        raster.framebuffer.clear_depth(ctx.depth_buffer.clear, region)
+        framebuffer.clear_depth(ctx.depth_buffer.clear, region)
+    if bits & gl.GL_STENCIL_BUFFER_BIT:
+        framebuffer.clear_stencil(ctx.stencil.clear, ctx.stencil.write_mask, region)
+    if bits & gl.GL_ACCUM_BUFFER_BIT:
+        framebuffer.clear_accum(ctx.accum.clear, region)
 
 
 @entry_point()
@@ -126,13 +146,91 @@ def glScissor(ctx: Context, x: int, y: int, width: int, height: int) -> None:
     ctx.scissor = replace(ctx.scissor, box=(x, y, width, height))
 
 
+def _blend_factors(call: str, *factors: int) -> list[int]:
+    for factor in factors:
+        if factor not in BLEND_FACTORS:
+            raise invalid_enum(f"{call}: {factor!r} is not a blend factor")
+    return [convert.named(factor, BLEND_FACTORS) for factor in factors]
+
+
 @entry_point()
 def glBlendFunc(ctx: Context, sfactor: int, dfactor: int) -> None:
-    for factor in (sfactor, dfactor):
-        if factor not in BLEND_FACTORS:
-            raise invalid_enum(f"glBlendFunc: {factor!r} is not a blend factor")
-    ctx.color_buffer = replace(ctx.color_buffer, blend_src=convert.named(sfactor, BLEND_FACTORS),
-                               blend_dst=convert.named(dfactor, BLEND_FACTORS))
+    """The source and destination factors of both the RGB and the alpha blend."""
+    src, dst = _blend_factors("glBlendFunc", sfactor, dfactor)
+    ctx.color_buffer = replace(ctx.color_buffer, blend_src_rgb=src, blend_dst_rgb=dst, blend_src_alpha=src,
+                               blend_dst_alpha=dst)
+
+
+@entry_point()
+def glBlendFuncSeparate(ctx: Context, srcRGB: int, dstRGB: int, srcAlpha: int, dstAlpha: int) -> None:
+    src_rgb, dst_rgb, src_alpha, dst_alpha = _blend_factors("glBlendFuncSeparate", srcRGB, dstRGB, srcAlpha,
+                                                            dstAlpha)
+    ctx.color_buffer = replace(ctx.color_buffer, blend_src_rgb=src_rgb, blend_dst_rgb=dst_rgb,
+                               blend_src_alpha=src_alpha, blend_dst_alpha=dst_alpha)
+
+
+def _blend_equations(call: str, *modes: int) -> list[int]:
+    for mode in modes:
+        if mode not in BLEND_EQUATIONS:
+            raise invalid_enum(f"{call}: {mode!r} is not a blend equation")
+    return [convert.named(mode, BLEND_EQUATIONS) for mode in modes]
+
+
+@entry_point()
+def glBlendEquation(ctx: Context, mode: int) -> None:
+    (equation,) = _blend_equations("glBlendEquation", mode)
+    ctx.color_buffer = replace(ctx.color_buffer, blend_equation_rgb=equation, blend_equation_alpha=equation)
+
+
+@entry_point()
+def glBlendEquationSeparate(ctx: Context, modeRGB: int, modeAlpha: int) -> None:
+    rgb, alpha = _blend_equations("glBlendEquationSeparate", modeRGB, modeAlpha)
+    ctx.color_buffer = replace(ctx.color_buffer, blend_equation_rgb=rgb, blend_equation_alpha=alpha)
+
+
+@entry_point()
+def glLogicOp(ctx: Context, opcode: int) -> None:
+    if opcode not in LOGIC_OPS:
+        raise invalid_enum(f"glLogicOp: {opcode!r} is not a logic operation")
+    ctx.color_buffer = replace(ctx.color_buffer, logic_op=convert.named(opcode, LOGIC_OPS))
+
+
+def _color_buffer(call: str, buffer: int, accepted: tuple[int, ...]) -> int:
+    """``buffer`` if the window has it; GL_INVALID_OPERATION for one it lacks, else GL_INVALID_ENUM."""
+    if buffer in accepted:
+        return convert.named(buffer, accepted)
+    if buffer in ABSENT_BUFFERS or buffer in COLOR_ATTACHMENTS:
+        raise invalid_operation(f"{call}: the window has no color buffer {buffer!r}")
+    raise invalid_enum(f"{call}: {buffer!r} is not a color buffer")
+
+
+@entry_point()
+def glDrawBuffer(ctx: Context, mode: int) -> None:
+    buffer = _color_buffer("glDrawBuffer", mode, DRAW_BUFFERS)
+    ctx.color_buffer = replace(ctx.color_buffer, draw_buffer=buffer)
+
+
+@entry_point()
+def glReadBuffer(ctx: Context, mode: int) -> None:
+    ctx.read_buffer = _color_buffer("glReadBuffer", mode, DRAW_BUFFERS)
+
+
+@entry_point()
+def glIndexMask(ctx: Context, mask: int) -> None:
+    bits = convert.integer("glIndexMask", mask) & 0xFFFFFFFF
+    ctx.color_buffer = replace(ctx.color_buffer, index_mask=bits - (1 << 32) if bits >> 31 else bits)
+
+
+@entry_point()
+def glClearIndex(ctx: Context, c: float) -> None:
+    ctx.color_buffer = replace(ctx.color_buffer, index_clear=int(convert.as_gl_float(convert.scalar(
+        "glClearIndex", c))))
+
+
+@entry_point()
+def glSampleCoverage(ctx: Context, value: float, invert: Any) -> None:
+    ctx.multisample = replace(ctx.multisample, coverage_value=_unit("glSampleCoverage", value),
+                              coverage_invert=bool(convert.scalar("glSampleCoverage", invert)))
 
 
 @entry_point()
@@ -181,49 +279,6 @@ def glPixelStoref(ctx: Context, pname: int, param: float) -> None:
     _pixel_store(ctx, "glPixelStoref", pname, round(convert.scalar("glPixelStoref", param)))
 
 
-def glReadPixels(x: int, y: int, width: int, height: int, format: int, type: int, array: Any = None,
-                 outputType: Any = bytes) -> Any:
-    """Read a block of the framebuffer, in PyOpenGL's return conventions (see the module doc):
-    ``array`` receives the data when given; ``outputType=bytes`` (the default) gives bytes for
-    GL_UNSIGNED_BYTE, anything else an array."""
-    return _read_pixels(x, y, width, height, format, type, array, outputType)
-
-
-@entry_point(listable=False)
-def _read_pixels(ctx: Context, x: int, y: int, width: int, height: int, format: int, type: int,
-                 array: Any, outputType: Any) -> Any:
-    x, y, width, height = (convert.integer("glReadPixels", v) for v in (x, y, width, height))
-    if format not in pixels.READ_FORMATS:
-        raise invalid_enum(f"glReadPixels: {format!r} is not a pixel format")
-    if type not in pixels.TYPES:
-        raise invalid_enum(f"glReadPixels: {type!r} is not a pixel type")
-    if width < 0 or height < 0:
-        raise invalid_value(f"glReadPixels: negative size {width} x {height}")
-    framebuffer = framebuffer_of(ctx)
-    if format == gl.GL_DEPTH_COMPONENT:
-        depth = framebuffer.read_depth24(x, y, width, height)
-        data = pixels.pack_depth(depth, type)
-    else:
-        data = pixels.pack_color(framebuffer.read_color(x, y, width, height), format, type)
-    components = data.shape[-1]
-    if array is not None:
-        target = np.asarray(array)
-        flat = np.ascontiguousarray(data).reshape(-1)
-        if target.size < flat.size:
-            raise ValueError(f"glReadPixels: the array holds {target.size} values, {flat.size} needed")
-        target.reshape(-1)[:flat.size] = flat
-        return array
-    ctx.pixel_store = replace(ctx.pixel_store, pack_alignment=1)  # as PyOpenGL's SetupPixelRead
-    shape = (width, height, components) if components > 1 else (width, height)
-    result = np.ascontiguousarray(data).reshape(shape)
-    if outputType is bytes and type == gl.GL_UNSIGNED_BYTE:
-        return result.tobytes()
-    return result
-
-
-_read_pixels.__name__ = _read_pixels.__qualname__ = "glReadPixels"  # as errors name it
-
-
 @entry_point(listable=False)
 def glFlush(ctx: Context) -> None:
     """Rendering is synchronous; tells frame listeners (``fixedgl.frames``) a frame is done."""
@@ -233,3 +288,26 @@ def glFlush(ctx: Context) -> None:
 @entry_point(listable=False)
 def glFinish(ctx: Context) -> None:
     frames.frame_finished(ctx, "glFinish")
+
+
+QUERIES = {
+    gl.GL_BLEND_SRC: (lambda c: c.color_buffer.blend_src_rgb, "exact"),
+    gl.GL_BLEND_DST: (lambda c: c.color_buffer.blend_dst_rgb, "exact"),
+    gl.GL_BLEND_SRC_RGB: (lambda c: c.color_buffer.blend_src_rgb, "exact"),
+    gl.GL_BLEND_DST_RGB: (lambda c: c.color_buffer.blend_dst_rgb, "exact"),
+    gl.GL_BLEND_SRC_ALPHA: (lambda c: c.color_buffer.blend_src_alpha, "exact"),
+    gl.GL_BLEND_DST_ALPHA: (lambda c: c.color_buffer.blend_dst_alpha, "exact"),
+    gl.GL_BLEND_EQUATION_RGB: (lambda c: c.color_buffer.blend_equation_rgb, "exact"),
+    gl.GL_BLEND_EQUATION_ALPHA: (lambda c: c.color_buffer.blend_equation_alpha, "exact"),
+    gl.GL_LOGIC_OP_MODE: (lambda c: c.color_buffer.logic_op, "exact"),
+    gl.GL_DRAW_BUFFER: (lambda c: c.color_buffer.draw_buffer, "exact"),
+    gl.GL_READ_BUFFER: (lambda c: c.read_buffer, "exact"),
+    gl.GL_INDEX_WRITEMASK: (lambda c: c.color_buffer.index_mask, "exact"),
+    gl.GL_INDEX_CLEAR_VALUE: (lambda c: c.color_buffer.index_clear, "exact"),
+    gl.GL_SAMPLE_COVERAGE_VALUE: (lambda c: c.multisample.coverage_value, "rounded"),
+    gl.GL_SAMPLE_COVERAGE_INVERT: (lambda c: c.multisample.coverage_invert, "exact"),
+    # The framebuffer has no sample buffers and no aux buffers.
+    gl.GL_SAMPLE_BUFFERS: (lambda c: 0, "exact"),
+    gl.GL_SAMPLES: (lambda c: 0, "exact"),
+    gl.GL_AUX_BUFFERS: (lambda c: 0, "exact"),
+}
