@@ -285,3 +285,51 @@ def test_small_batches_use_compiled_kernels_and_never_compile(tmp_path, monkeypa
     light_fused(vertices, normals)  # compiles
     again = light_fused(vertices[:1000], normals[:1000])  # now the kernel exists: used
     assert worst(again, small) < TOLERANCE
+
+
+def _kernel_source_after(setup) -> str:
+    """The generated source of the kernel a 5000-vertex batch uses after ``setup(gl)``."""
+    gl.glLoadIdentity()
+    for index in range(8):
+        gl.glDisable(gl.GL_LIGHT0 + index)
+    setup(gl)
+    fused._KERNELS.clear()  # so the kernel is looked up by its source again
+    fused._SOURCES.clear()
+    light_fused(*geometry(5000, seed=3))
+    ((_, source, _, _),) = fused._SOURCES.values()
+    return source
+
+
+def test_kernels_depend_on_light_kinds_not_indices() -> None:
+    """One local light as GL_LIGHT0, as GL_LIGHT2, or two such lights: one source, one name."""
+    def light(index: int):
+        def setup(gl) -> None:
+            gl.glEnable(gl.GL_LIGHTING)
+            gl.glEnable(gl.GL_LIGHT0 + index)
+            gl.glLightfv(gl.GL_LIGHT0 + index, gl.GL_POSITION, (1.0, 2.0, 3.0, 1.0))
+            gl.glLightfv(gl.GL_LIGHT0 + index, gl.GL_DIFFUSE, (1.0, 1.0, 1.0, 1.0))
+            gl.glLightfv(gl.GL_LIGHT0 + index, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+            gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 20.0)
+        return setup
+
+    def two_lights(gl) -> None:
+        light(0)(gl)
+        light(5)(gl)
+
+    sources = {_kernel_source_after(setup) for setup in (light(0), light(2), two_lights)}
+    assert len(sources) == 1
+
+
+def test_the_disk_is_read_once_per_kernel_name(tmp_path, monkeypatch) -> None:
+    monkeypatch.setenv("FIXEDGL_CACHE_DIR", str(tmp_path))
+    reads = []
+    real_glob = type(tmp_path).glob
+
+    def counting_glob(self, pattern):
+        reads.append(pattern)
+        return real_glob(self, pattern)
+
+    monkeypatch.setattr(type(tmp_path), "glob", counting_glob)
+    assert not fused._on_disk("fixedgl_kernel_absent")
+    assert not fused._on_disk("fixedgl_kernel_absent")
+    assert len(reads) == 1

@@ -232,7 +232,18 @@ _KERNELS: dict[KernelKey, CompiledKernel] = {}
 _LOCK = threading.Lock()
 
 
+_WRITABLE: dict[Path, Path] = {}
+
+
 def _writable(directory: Path) -> Path:
+    """``directory``, created, or a temporary one where it cannot be written (checked once)."""
+    known = _WRITABLE.get(directory)
+    if known is None:
+        known = _WRITABLE[directory] = _probe(directory)
+    return known
+
+
+def _probe(directory: Path) -> Path:
     try:
         directory.mkdir(parents=True, exist_ok=True)
         probe = directory / ".probe"
@@ -277,9 +288,19 @@ def kernel_for(key: KernelKey, compile: bool = True) -> CompiledKernel | None:
         return kernel
 
 
+_NOT_ON_DISK: set[tuple[Path, str]] = set()
+
+
 def _on_disk(name: str) -> bool:
-    """Whether numba has machine code of kernel ``name`` in the cache directory."""
-    return any((_writable(cache_directory()) / "__pycache__").glob(f"{name}.kernel-*.nbi"))
+    """Whether numba has machine code of kernel ``name`` in the cache directory. The directory is
+    read once per kernel: a kernel compiled later in this process is found in ``_BY_SOURCE``."""
+    directory = _writable(cache_directory())
+    if (directory, name) in _NOT_ON_DISK:
+        return False
+    if any((directory / "__pycache__").glob(f"{name}.kernel-*.nbi")):
+        return True
+    _NOT_ON_DISK.add((directory, name))
+    return False
 
 
 def _load(name: str, source: str) -> Callable:
