@@ -396,3 +396,106 @@ def display_list(gl: GLModule) -> Any:
 
 
 add_scene("texture_state-display_list", display_list)
+
+
+# --- texture images: level parameters, proxies, cube-map faces -----------------------------------
+
+LEVEL_PNAMES = ("GL_TEXTURE_WIDTH", "GL_TEXTURE_HEIGHT", "GL_TEXTURE_DEPTH", "GL_TEXTURE_INTERNAL_FORMAT",
+                "GL_TEXTURE_BORDER", "GL_TEXTURE_COMPRESSED", "GL_TEXTURE_RED_SIZE", "GL_TEXTURE_GREEN_SIZE",
+                "GL_TEXTURE_BLUE_SIZE", "GL_TEXTURE_ALPHA_SIZE", "GL_TEXTURE_LUMINANCE_SIZE",
+                "GL_TEXTURE_INTENSITY_SIZE", "GL_TEXTURE_DEPTH_SIZE")
+INTERNAL_FORMATS = (
+    "GL_ALPHA", "GL_ALPHA4", "GL_ALPHA8", "GL_ALPHA12", "GL_ALPHA16", "GL_LUMINANCE", "GL_LUMINANCE4",
+    "GL_LUMINANCE8", "GL_LUMINANCE12", "GL_LUMINANCE16", "GL_LUMINANCE_ALPHA", "GL_LUMINANCE4_ALPHA4",
+    "GL_LUMINANCE6_ALPHA2", "GL_LUMINANCE8_ALPHA8", "GL_LUMINANCE12_ALPHA4", "GL_LUMINANCE12_ALPHA12",
+    "GL_LUMINANCE16_ALPHA16", "GL_INTENSITY", "GL_INTENSITY4", "GL_INTENSITY8", "GL_INTENSITY12",
+    "GL_INTENSITY16", "GL_RGB", "GL_R3_G3_B2", "GL_RGB4", "GL_RGB5", "GL_RGB8", "GL_RGB10", "GL_RGB12",
+    "GL_RGB16", "GL_RGBA", "GL_RGBA2", "GL_RGBA4", "GL_RGB5_A1", "GL_RGBA8", "GL_RGB10_A2", "GL_RGBA12",
+    "GL_RGBA16", 1, 2, 3, 4)
+
+
+def level_state(gl: GLModule, target: str, level: int = 0) -> dict[str, Any]:
+    t = _e(gl, target)
+    return {p: [getter(t, level, _e(gl, p)) for getter in (gl.glGetTexLevelParameteriv,
+                                                           gl.glGetTexLevelParameterfv)]
+            for p in LEVEL_PNAMES}
+
+
+def internal_formats(gl: GLModule) -> Any:
+    out = {}
+    for name in INTERNAL_FORMATS:
+        internal = name if isinstance(name, int) else _e(gl, name)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal, 2, 4, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, None)
+        out[str(name)] = {"errors": errors(gl), "level": level_state(gl, "GL_TEXTURE_2D")}
+    out["undefined_level"] = level_state(gl, "GL_TEXTURE_2D", 3)
+    return out
+
+
+add_scene("texture_state-level_parameters", internal_formats)
+
+
+def proxies(gl: GLModule) -> Any:
+    out: dict[str, Any] = {"default": level_state(gl, "GL_PROXY_TEXTURE_2D")}
+    gl.glTexImage2D(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_RGB8, 64, 32, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, None)
+    out["fits"] = {"errors": errors(gl), "level": level_state(gl, "GL_PROXY_TEXTURE_2D")}
+    gl.glTexImage2D(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_RGBA, 1 << 15, 4, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, None)
+    out["too_large"] = {"errors": errors(gl), "level": level_state(gl, "GL_PROXY_TEXTURE_2D")}
+    gl.glTexImage2D(gl.GL_PROXY_TEXTURE_2D, 2, gl.GL_RGBA, 8, 8, 1, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, None)
+    out["border"] = {"errors": errors(gl), "level": level_state(gl, "GL_PROXY_TEXTURE_2D", 2)}
+    gl.glTexImage2D(gl.GL_PROXY_TEXTURE_CUBE_MAP, 0, gl.GL_RGBA, 8, 4, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, None)
+    out["cube_not_square"] = {"errors": errors(gl), "level": level_state(gl, "GL_PROXY_TEXTURE_CUBE_MAP")}
+    gl.glTexImage2D(gl.GL_PROXY_TEXTURE_CUBE_MAP, 1, gl.GL_LUMINANCE, 8, 8, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, None)
+    out["cube"] = {"errors": errors(gl), "level": level_state(gl, "GL_PROXY_TEXTURE_CUBE_MAP", 1)}
+    out["texture_2d_untouched"] = level_state(gl, "GL_TEXTURE_2D")
+    return out
+
+
+add_scene("texture_state-proxies", proxies)
+
+
+def cube_faces(gl: GLModule) -> Any:
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, 4)
+    gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, 1, gl.GL_RGB5_A1, 4, 4, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, None)
+    out = {"errors": errors(gl), "face": level_state(gl, "GL_TEXTURE_CUBE_MAP_NEGATIVE_Y", 1),
+           "other_face": level_state(gl, "GL_TEXTURE_CUBE_MAP_POSITIVE_X", 1)}
+    gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_Z, 0, gl.GL_RGBA, 4, 2, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, None)
+    out["not_square"] = errors(gl)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+    out["unit0_face"] = level_state(gl, "GL_TEXTURE_CUBE_MAP_NEGATIVE_Y", 1)
+    return out
+
+
+add_scene("texture_state-cube_faces", cube_faces)
+
+LEVEL_ERRORS: dict[str, Call] = {
+    "bad_target": lambda gl: gl.glGetTexLevelParameteriv(BAD_ENUM, 0, gl.GL_TEXTURE_WIDTH),
+    "cube_map_target": lambda gl: gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_CUBE_MAP, 0, gl.GL_TEXTURE_WIDTH),
+    "negative_level": lambda gl: gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, -1, gl.GL_TEXTURE_WIDTH),
+    "level15": lambda gl: gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, 15, gl.GL_TEXTURE_WIDTH),
+    "compressed_size": lambda gl: gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, 0,
+                                                               gl.GL_TEXTURE_COMPRESSED_IMAGE_SIZE),
+    "teximage_bad_target": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA,
+                                                       gl.GL_UNSIGNED_BYTE, None),
+    "teximage_negative": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, -2, 2, 0, gl.GL_RGBA,
+                                                     gl.GL_UNSIGNED_BYTE, None),
+    "teximage_border2": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 2, gl.GL_RGBA,
+                                                    gl.GL_UNSIGNED_BYTE, None),
+    "teximage_bad_internal": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, 5, 2, 2, 0, gl.GL_RGBA,
+                                                         gl.GL_UNSIGNED_BYTE, None),
+    "teximage_too_large": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 8193, 2, 0, gl.GL_RGBA,
+                                                      gl.GL_UNSIGNED_BYTE, None),
+    "teximage_border_too_small": lambda gl: gl.glTexImage2D(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_RGBA, 1, 4, 1,
+                                                             gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None),
+}
+add_scene("texture_state-image_errors", lambda gl: {
+    name: [call(gl), errors(gl), level_state(gl, "GL_TEXTURE_2D"), level_state(gl, "GL_PROXY_TEXTURE_2D")][1:]
+    for name, call in LEVEL_ERRORS.items()})

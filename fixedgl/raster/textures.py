@@ -50,6 +50,7 @@ BASE_FORMATS: dict[int, int] = {
     **{f: gl.GL_RGBA for f in (gl.GL_RGBA, gl.GL_RGBA2, gl.GL_RGBA4, gl.GL_RGB5_A1, gl.GL_RGBA8,
                                gl.GL_RGB10_A2, gl.GL_RGBA12, gl.GL_RGBA16)},
 }
+CUBE_MAP_FACES = tuple(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i for i in range(6))
 HAS_COLOR = frozenset({gl.GL_LUMINANCE, gl.GL_LUMINANCE_ALPHA, gl.GL_INTENSITY, gl.GL_RGB, gl.GL_RGBA})
 HAS_ALPHA = frozenset({gl.GL_ALPHA, gl.GL_LUMINANCE_ALPHA, gl.GL_INTENSITY, gl.GL_RGBA})
 
@@ -87,6 +88,7 @@ class TextureImage:
     internal_format: int
     base_format: int
     texels: np.ndarray
+    border: int = 0  # only a proxy's image keeps its border (stored images have it stripped)
 
 
 @dataclass
@@ -95,6 +97,14 @@ class TextureObject:
     target: int | None = None  # fixed by the first glBindTexture
     params: TextureParams = field(default_factory=TextureParams)
     levels: dict[int, TextureImage] = field(default_factory=dict)
+    # A cube map's images: face target (GL_TEXTURE_CUBE_MAP_POSITIVE_X ...) -> level -> image.
+    faces: dict[int, dict[int, TextureImage]] = field(default_factory=dict)
+
+    def images(self, image_target: int) -> dict[int, TextureImage]:
+        """The levels of ``image_target``: a cube face, or the object's own target."""
+        if image_target in CUBE_MAP_FACES:
+            return self.faces.setdefault(image_target, {})
+        return self.levels
 
     def complete(self) -> bool:
         """Whether texturing with this object is possible (GL 2.1 section 3.8.10)."""
@@ -124,6 +134,9 @@ class TextureObjects:
         self.objects: dict[int, TextureObject] = {}
         self.defaults: dict[int, TextureObject] = {}
         self.reserved: set[int] = set()
+        # The images of the proxy targets, by (proxy target, level): what glTexImage* with a proxy
+        # target would have made (a cleared image when the texture is too large).
+        self.proxies: dict[tuple[int, int], TextureImage] = {}
         self._next = 1
 
     def generate(self, count: int) -> list[int]:
