@@ -118,7 +118,8 @@ def test_import_as_and_single_names(hook):
     import fixedgl.GL
 
     namespace: dict = {}
-    exec("import OpenGL.GL as gl\nfrom OpenGL.GL import glBegin, GL_QUADS\nimport OpenGL.GLU as glu", namespace)
+    exec("import OpenGL.GL as gl\nfrom OpenGL.GL import glBegin, GL_QUADS\nimport OpenGL.GLU as glu",
+         namespace)
     assert namespace["gl"].glEnd is fixedgl.GL.glEnd
     assert namespace["glBegin"] is fixedgl.GL.glBegin
     assert namespace["GL_QUADS"] == 0x0007
@@ -230,7 +231,8 @@ def test_absent_package_attribute_is_named(hook):
 
 def test_run_reports_a_null_extension_function(tmp_path):
     program = tmp_path / "null.py"
-    program.write_text("from OpenGL.GL.EXT.vertex_array import *\nglVertexPointerEXT(3, 0x1406, 0, 0, None)\n")
+    program.write_text("from OpenGL.GL.EXT.vertex_array import *\n"
+                       "glVertexPointerEXT(3, 0x1406, 0, 0, None)\n")
     done = subprocess.run([sys.executable, "-m", "fixedgl", "run", str(program)], capture_output=True,
                           text=True)
     assert done.returncode == 3

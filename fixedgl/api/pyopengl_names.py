@@ -29,7 +29,6 @@ GLUError = _error.GLUError
 GLUerror = _error.GLUerror
 GLUTError = _error.GLUTError
 GLUTerror = _error.GLUTerror
-NullFunctionError = _error.NullFunctionError
 ArgumentError = _error.ArgumentError
 
 
@@ -69,7 +68,7 @@ globals().update({name: Alias(name, core) for name, core in ALIASES.items()})
 
 def _by_count(call: str, family: str, args: tuple[Any, ...]) -> Any:
     """``glVertex(x, y, z)`` / ``glVertex((x, y, z))``: the ``d`` call of that many components."""
-    values = args[0] if len(args) == 1 else args
+    values = tuple(args[0]) if len(args) == 1 and np.ndim(args[0]) > 0 else args
     count = len(values)
     if count not in (2, 3, 4):
         raise ValueError(f"{call}: expected 2, 3 or 4 values, got {count}")
@@ -222,6 +221,6 @@ globals().update(VERSION_CHECKS)
 __all__ = [
     *_type_names, *ALIASES, *TYPED, *VERSION_CHECKS,
     "ArgumentError", "ArrayDatatype", "Error", "GLUError", "GLUTError", "GLUTerror", "GLUerror", "GLerror",
-    "NullFunctionError", "buffer_offset", "glColor", "glMaterial", "glRasterPos", "glTexParameter",
+    "buffer_offset", "glColor", "glMaterial", "glRasterPos", "glTexParameter",
     "glVertex",
 ]
