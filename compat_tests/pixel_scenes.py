@@ -565,3 +565,85 @@ def smooth_quads(gl: GLModule) -> None:
                 gl.glColor3f(*rng.uniform(0.0, 1.0, 3))
                 gl.glVertex2f(4 + 30 * (i + dx), 4 + 30 * (j + dy))
     gl.glEnd()
+
+
+# --- blend equations, separate blend functions, logic ops, the accumulation buffer -----------------
+
+def flat_quad(gl: GLModule, x0: float, y0: float, x1: float, y1: float, rgba: tuple[float, ...]) -> None:
+    gl.glColor4f(*rgba)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((x0, y0), (x1, y0), (x1, y1), (x0, y1)):
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+def _stripes(gl: GLModule) -> None:
+    """A background of four vertical color stripes for the blending scenes to blend with."""
+    clear(gl, (0.2, 0.2, 0.2, 0.5))
+    ortho(gl)
+    for i, rgba in enumerate(((0.9, 0.2, 0.1, 1.0), (0.1, 0.8, 0.3, 0.25), (0.2, 0.3, 0.9, 0.75),
+                              (0.6, 0.6, 0.6, 0.0))):
+        flat_quad(gl, 32 * i, 0, 32 * i + 32, SIZE, rgba)
+
+
+@pixel_scene()
+def blend_equations(gl: GLModule) -> None:
+    """Horizontal bands blended onto the stripes with each glBlendEquation mode."""
+    _stripes(gl)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE)
+    for i, mode in enumerate(("GL_FUNC_ADD", "GL_FUNC_SUBTRACT", "GL_FUNC_REVERSE_SUBTRACT", "GL_MIN",
+                              "GL_MAX")):
+        gl.glBlendEquation(getattr(gl, mode))
+        flat_quad(gl, 0, 4 + 24 * i, SIZE, 24 + 24 * i, (0.7, 0.4, 0.5, 0.6))
+
+
+@pixel_scene()
+def blend_separate(gl: GLModule) -> None:
+    """glBlendFuncSeparate and glBlendEquationSeparate: RGB and alpha blended differently, then the
+    alpha made visible by a GL_DST_ALPHA blend over white."""
+    _stripes(gl)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFuncSeparate(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA, gl.GL_ONE, gl.GL_ZERO)
+    flat_quad(gl, 0, 8, SIZE, 40, (1.0, 0.9, 0.2, 0.4))
+    gl.glBlendFuncSeparate(gl.GL_ONE, gl.GL_ONE, gl.GL_ZERO, gl.GL_ONE_MINUS_SRC_ALPHA)
+    flat_quad(gl, 0, 48, SIZE, 80, (0.2, 0.1, 0.3, 0.5))
+    gl.glBlendEquationSeparate(gl.GL_FUNC_REVERSE_SUBTRACT, gl.GL_MAX)
+    gl.glBlendFuncSeparate(gl.GL_CONSTANT_COLOR, gl.GL_ONE, gl.GL_ONE, gl.GL_ONE)
+    gl.glBlendColor(0.5, 0.25, 1.0, 0.0)
+    flat_quad(gl, 0, 88, SIZE, 120, (0.4, 0.4, 0.4, 0.7))
+    gl.glBlendEquation(gl.GL_FUNC_ADD)
+    gl.glBlendFunc(gl.GL_DST_ALPHA, gl.GL_ZERO)
+    flat_quad(gl, 64, 0, SIZE, SIZE, (1.0, 1.0, 1.0, 1.0))
+
+
+@pixel_scene()
+def logic_ops(gl: GLModule) -> None:
+    """Each of the sixteen glLogicOp operations on a band over the stripes."""
+    _stripes(gl)
+    gl.glEnable(gl.GL_COLOR_LOGIC_OP)
+    for i, op in enumerate(("GL_CLEAR", "GL_AND", "GL_AND_REVERSE", "GL_COPY", "GL_AND_INVERTED", "GL_NOOP",
+                            "GL_XOR", "GL_OR", "GL_NOR", "GL_EQUIV", "GL_INVERT", "GL_OR_REVERSE",
+                            "GL_COPY_INVERTED", "GL_OR_INVERTED", "GL_NAND", "GL_SET")):
+        gl.glLogicOp(getattr(gl, op))
+        flat_quad(gl, 0, 8 * i, SIZE, 8 * i + 6, (0.35, 0.7, 0.55, 0.8))
+
+
+@pixel_scene()
+def accumulation(gl: GLModule) -> None:
+    """A motion-blur style average of four shifted frames in the accumulation buffer, then a
+    scissored GL_RETURN through a color mask."""
+    ortho(gl)
+    gl.glClearAccum(0.0, 0.0, 0.0, 0.0)
+    gl.glClear(gl.GL_ACCUM_BUFFER_BIT)
+    for i in range(4):
+        clear(gl, (0.1, 0.1, 0.2, 1.0))
+        flat_quad(gl, 20 + 12 * i, 30, 60 + 12 * i, 90, (0.9, 0.6 - 0.1 * i, 0.2 + 0.2 * i, 1.0))
+        gl.glAccum(gl.GL_LOAD if i == 0 else gl.GL_ACCUM, 0.25)
+    gl.glAccum(gl.GL_RETURN, 1.0)
+    gl.glAccum(gl.GL_MULT, 0.5)
+    gl.glAccum(gl.GL_ADD, 0.125)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(0, 0, 64, 64)
+    gl.glColorMask(gl.GL_TRUE, gl.GL_FALSE, gl.GL_TRUE, gl.GL_TRUE)
+    gl.glAccum(gl.GL_RETURN, 2.0)

@@ -603,7 +603,7 @@ add_scene("fragment-accum_buffer-negative", _accum_negative)
 
 
 def _accum_in_feedback(gl: GLModule) -> Any:
-    """glAccum outside GL_RENDER mode changes nothing (Mesa's accumulation runs in GL_RENDER only)."""
+    """glAccum and glClear outside GL_RENDER mode change no pixel."""
     gl.glClearColor(0.2, 0.4, 0.6, 0.8)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     gl.glAccum(gl.GL_LOAD, 1.0)
@@ -611,6 +611,8 @@ def _accum_in_feedback(gl: GLModule) -> Any:
     gl.glRenderMode(gl.GL_SELECT)
     gl.glAccum(gl.GL_LOAD, 0.0)
     gl.glAccum(gl.GL_RETURN, 0.0)
+    gl.glClearColor(1.0, 1.0, 1.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_ACCUM_BUFFER_BIT)
     gl.glRenderMode(gl.GL_RENDER)
     before = _pixels(gl)
     gl.glAccum(gl.GL_RETURN, 1.0)
@@ -618,3 +620,15 @@ def _accum_in_feedback(gl: GLModule) -> Any:
 
 
 add_scene("fragment-accum_buffer-select_mode", _accum_in_feedback)
+
+
+def _read_buffer_none(gl: GLModule) -> Any:
+    """glReadPixels of colors with the read buffer GL_NONE; depth can still be read."""
+    gl.glReadBuffer(gl.GL_NONE)
+    gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    color = errors(gl)
+    gl.glReadPixels(0, 0, 1, 1, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
+    return {"color": color, "depth": errors(gl)}
+
+
+add_scene("fragment-read_buffer-none-glReadPixels", _read_buffer_none)

@@ -93,13 +93,14 @@ def glClearDepth(ctx: Context, depth: float) -> None:
 
 @entry_point()
 def glClear(ctx: Context, mask: int) -> None:
-    """Clear the buffers in ``mask`` inside the scissor box, through the color and depth masks."""
+    """Clear the buffers in ``mask`` inside the scissor box, through the color, depth and stencil
+    write masks (color only when a draw buffer is selected)."""
     bits = convert.integer("glClear", mask)
     if bits & ~CLEARABLE:
         raise invalid_value(f"glClear: {bits:#x} has bits that name no buffer")
     raster = ctx.raster
-    if not isinstance(raster, Rasterizer):
-        return
+    if ctx.render_mode != gl.GL_RENDER or not isinstance(raster, Rasterizer):
+        return  # as in Mesa, feedback and selection clear nothing
     region = raster.region()
     framebuffer = raster.framebuffer
     if bits & gl.GL_COLOR_BUFFER_BIT and ctx.color_buffer.draw_buffer != gl.GL_NONE:

@@ -13,7 +13,7 @@ back through the pack modes by glGetPolygonStipple, which returns a uint8 array 
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -144,18 +144,23 @@ def unpack_stipple(data: Any, store: PixelStoreState) -> tuple[int, ...]:
     return tuple(int(v) for v in (bits.astype(np.uint64) * weights).sum(axis=1))
 
 
-def glPolygonStipple(mask: Any) -> None:
-    """Set the polygon stipple from ``mask``, unpacked now with the current unpack modes (a display
-    list being compiled records the unpacked pattern, as GL specifies for client data)."""
-    _polygon_stipple(unpack_stipple(mask, current_context().pixel_store))
+@dataclass(frozen=True)
+class UnpackedStipple:
+    """A pattern already unpacked, as a display list holds it."""
+
+    rows: tuple[int, ...]
 
 
-@entry_point()
-def _polygon_stipple(ctx: Context, rows: tuple[int, ...]) -> None:
+def _unpack_now(args: tuple[Any, ...]) -> tuple[Any, ...]:
+    """What a display list keeps of glPolygonStipple: the pattern unpacked at compile time."""
+    return (UnpackedStipple(unpack_stipple(args[0], current_context().pixel_store)),)
+
+
+@entry_point(record=_unpack_now)
+def glPolygonStipple(ctx: Context, mask: Any) -> None:
+    """Set the polygon stipple from ``mask``, unpacked with the current unpack modes."""
+    rows = mask.rows if isinstance(mask, UnpackedStipple) else unpack_stipple(mask, ctx.pixel_store)
     ctx.polygon_stipple = replace(ctx.polygon_stipple, rows=rows)
-
-
-_polygon_stipple.__name__ = _polygon_stipple.__qualname__ = "glPolygonStipple"  # as errors name it
 
 
 @entry_point(listable=False)
