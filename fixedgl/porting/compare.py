@@ -29,13 +29,15 @@ from fixedgl.porting import frame_diff, namespaces
 
 MESA_FRAME = Path(__file__).with_name("mesa_frame.py")
 TIMEOUT = 120.0  # seconds for the Mesa side
+SHORT_WAIT = 10.0  # seconds for the Mesa side when fixedgl already ran out of frames
+STOP_GRACE = 10.0  # seconds for the Mesa side to report once asked to stop
 MATCH, MISMATCH, CANNOT_RUN, SIDE_FAILED = 0, 1, 2, 3
 
 
 @dataclass
 class MesaRun:
     """How the Mesa side went: ``status`` is mesa_frame's ("frame", "no frame", "raised", "exited",
-    "environment") or "timeout"; ``calls`` counts calls by library and name (with ``--calls``)."""
+    "environment") or "timeout"; ``calls`` counts calls by PyOpenGL module and name (``--calls``)."""
 
     status: str
     reason: str = ""
@@ -51,31 +53,55 @@ class MesaMissing(RuntimeError):
     """The Mesa side cannot run here (no xvfb-run)."""
 
 
-def _start_mesa(program: Path, out: Path, report: Path, frames: int, args: list[str],
-                calls: bool) -> subprocess.Popen[str]:
-    if shutil.which("xvfb-run") is None:
-        raise MesaMissing("xvfb-run not found: the Mesa side runs under Xvfb (apt-get install -y xvfb)")
-    command = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", sys.executable, str(MESA_FRAME),
-               "--frames", str(frames), "--report", str(report), *(["--calls"] if calls else []),
-               str(program), str(out), *args]
-    env = {key: value for key, value in os.environ.items() if key != "PYOPENGL_PLATFORM"}  # GLX on Xvfb
-    return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
-                            start_new_session=True)  # its own group: a timeout stops Xvfb too
+class MesaProcess:
+    """The Mesa side running: mesa_frame.py under xvfb-run, in a scratch directory for its report.
 
+    mesa_frame.py stops itself after ``timeout`` seconds, or at once when asked (:meth:`stop`),
+    and reports what it counted; killing its process group is the last resort.
+    """
 
-def _finish_mesa(process: subprocess.Popen[str], report: Path, timeout: float) -> MesaRun:
-    try:
-        _, stderr = process.communicate(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        os.killpg(process.pid, signal.SIGKILL)
-        process.communicate()
-        return MesaRun("timeout", f"no frame after {timeout:g} s")
-    if not report.is_file():
-        tail = "\n".join(stderr.strip().splitlines()[-15:])
-        return MesaRun("raised", f"the Mesa side ended with status {process.returncode} and no report:\n"
-                                 f"{tail}")
-    data = json.loads(report.read_text())
-    return MesaRun(data["status"], data.get("reason", ""), data.get("frames", 0), data.get("calls", {}))
+    def __init__(self, program: Path, out: Path, frames: int = 1, args: list[str] | None = None,
+                 calls: bool = False, timeout: float = TIMEOUT) -> None:
+        if shutil.which("xvfb-run") is None:
+            raise MesaMissing("xvfb-run not found: the Mesa side runs under Xvfb (apt-get install -y xvfb)")
+        self._scratch = tempfile.TemporaryDirectory(prefix="fixedgl-mesa-")
+        scratch = Path(self._scratch.name)
+        self.report, self.stop_file = scratch / "report.json", scratch / "stop"
+        self.timeout = timeout
+        command = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", sys.executable, str(MESA_FRAME),
+                   "--frames", str(frames), "--report", str(self.report), "--stop-file", str(self.stop_file),
+                   "--timeout", str(timeout), *(["--calls"] if calls else []), str(program), str(out),
+                   *(args or [])]
+        env = {key: value for key, value in os.environ.items() if key != "PYOPENGL_PLATFORM"}  # GLX on Xvfb
+        self.process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                        env=env, start_new_session=True)  # its own group: Xvfb goes too
+
+    def stop(self) -> None:
+        """Ask the Mesa side to stop now and report (its frame will not come)."""
+        self.stop_file.touch()
+
+    def finish(self, wait: float | None = None) -> MesaRun:
+        """Wait for the Mesa side (at most ``wait`` seconds before asking it to stop) and read its report."""
+        try:
+            try:
+                _, stderr = self.process.communicate(timeout=self.timeout if wait is None else wait)
+            except subprocess.TimeoutExpired:
+                self.stop()
+                try:
+                    _, stderr = self.process.communicate(timeout=STOP_GRACE)
+                except subprocess.TimeoutExpired:
+                    os.killpg(self.process.pid, signal.SIGKILL)
+                    self.process.communicate()
+                    return MesaRun("timeout", "the Mesa side did not stop when asked")
+            if not self.report.is_file():
+                tail = "\n".join(stderr.strip().splitlines()[-15:])
+                return MesaRun("raised", f"the Mesa side ended with status {self.process.returncode} and "
+                                         f"no report:\n{tail}")
+            data = json.loads(self.report.read_text())
+            return MesaRun(data["status"], data.get("reason", ""), data.get("frames", 0),
+                           data.get("calls", {}))
+        finally:
+            self._scratch.cleanup()
 
 
 def mesa_frame(program: Path, out: Path, frames: int = 1, args: list[str] | None = None,
@@ -84,10 +110,7 @@ def mesa_frame(program: Path, out: Path, frames: int = 1, args: list[str] | None
 
     Raises MesaMissing when Xvfb is not installed; any other failure is in the returned MesaRun.
     """
-    with tempfile.TemporaryDirectory(prefix="fixedgl-mesa-") as scratch:
-        report = Path(scratch) / "report.json"
-        process = _start_mesa(Path(program), Path(out), report, frames, list(args or []), calls)
-        return _finish_mesa(process, report, timeout)
+    return MesaProcess(Path(program), Path(out), frames, args, calls, timeout).finish()
 
 
 def _load(path: Path) -> np.ndarray:
@@ -154,15 +177,18 @@ def compare_program(program: str, args: list[str], out: str | None = None, frame
     mesa_png, ours_png = directory / "mesa.png", directory / "fixedgl.png"
     for stale in ("mesa.png", "fixedgl.png", "diff.png", "side_by_side.png", "stats.json", "calls.json"):
         (directory / stale).unlink(missing_ok=True)
-    with tempfile.TemporaryDirectory(prefix="fixedgl-mesa-") as scratch:
-        report = Path(scratch) / "report.json"
-        try:
-            process = _start_mesa(path, mesa_png, report, frames, args, calls)
-        except MesaMissing as error:
-            print(f"fixedgl compare: {error}", file=sys.stderr)
-            return CANNOT_RUN
+    try:
+        mesa_process = MesaProcess(path, mesa_png, frames, args, calls, timeout)
+    except MesaMissing as error:
+        print(f"fixedgl compare: {error}", file=sys.stderr)
+        return CANNOT_RUN
+    try:
         ours = run_program(str(path), args, out=str(ours_png), frame_count=frames)  # meanwhile
-        mesa = _finish_mesa(process, report, timeout)
+    except BaseException:  # an interrupt: the Mesa side is not left behind
+        mesa_process.finish(wait=0)
+        raise
+    # A program that ended short of the frame on fixedgl most likely waits for events on freeglut.
+    mesa = mesa_process.finish(wait=SHORT_WAIT if ours.status == 4 or ours.frames < frames else None)
     print(f"{path.name}, frame {frames}: Mesa + freeglut (Xvfb) against fixedgl; files in {directory}")
     if calls:
         _report_calls(mesa, directory)
@@ -172,6 +198,8 @@ def compare_program(program: str, args: list[str], out: str | None = None, frame
     if ours.status != 0 or not ours_png.is_file():
         hint = " (--calls lists every call fixedgl lacks)" if ours.status == 3 and not calls else ""
         failures.append(f"fixedgl side failed: {ours.message or 'no frame written'}{hint}")
+    elif ours.frames < frames:  # fixedgl run then writes the last frame there was: not the one asked for
+        failures.append(f"fixedgl side failed: {path.name} ended after {ours.frames} of {frames} frames")
     if failures:
         for failure in failures:
             print(failure, file=sys.stderr)

@@ -2,7 +2,8 @@
 
 Run as a script, by path, with DISPLAY set (Xvfb), by real PyOpenGL (fixedgl is not imported)::
 
-    python mesa_frame.py [--frames N] [--report REPORT.json] [--calls] PROGRAM.py OUT.png [ARGS...]
+    python mesa_frame.py [--frames N] [--report REPORT.json] [--calls] [--timeout S] [--stop-file F]
+                         PROGRAM.py OUT.png [ARGS...]
 
 The program runs unmodified, with ``ARGS`` as its arguments. ``glutSwapBuffers``, ``glFlush`` and
 ``glFinish`` are wrapped: the N-th finished frame (fixedgl's rule: a swap always finishes one, a
@@ -13,7 +14,9 @@ before a swap, the front one after a flush), written to OUT.png, and the process
 ``OpenGL.GL.VERSION.GL_1_5``, loaded now or by the program) is wrapped to count the program's
 calls by module and name, up to that frame.
 
-REPORT.json says how it went: ``status`` ("frame", "no frame", "raised", "exited",
+Without the frame after S seconds (default 120), or once the file F exists, the run stops with a
+report (a watcher thread: freeglut's loop may be waiting for events in C, where no signal
+handler would run). REPORT.json says how it went: ``status`` ("frame", "no frame", "raised", "exited",
 "environment"), ``reason`` (for a failure), ``frames`` (finished), ``size`` and ``calls``
 ({"OpenGL.GL": {name: count}, "OpenGL.GL.ARB.multitexture": ..., ...}). Exit status 0 with a
 frame, 1 otherwise.
@@ -29,11 +32,13 @@ import os
 import re
 import runpy
 import sys
+import threading
+import time
 import traceback
 from collections import Counter
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 # Library -> the prefix of its function names (GL's "gl" names exclude GLU's and GLUT's).
 PREFIXES = {"GL": "gl", "GLU": "glu", "GLUT": "glut"}
@@ -57,13 +62,32 @@ class _Run:
         self.finished = 0
         self.size: list[int] = []
         self.calls: dict[str, Counter[str]] = {}
+        self.ending = threading.Lock()  # held by whichever of the program and the watcher ends the run
 
     def report(self, status: str, reason: str = "") -> None:
         if self.report_path is None:
             return
         data = {"status": status, "reason": reason, "frames": self.finished, "size": self.size,
-                "calls": {module: dict(counts) for module, counts in self.calls.items() if counts}}
+                "calls": {module: dict(counts) for module, counts in list(self.calls.items()) if counts}}
         self.report_path.write_text(json.dumps(data, indent=1))
+
+    def watch(self, timeout: float, stop_file: Path | None) -> None:
+        """Stop the run with a report after ``timeout`` seconds or once ``stop_file`` exists."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline and not (stop_file is not None and stop_file.exists()):
+            time.sleep(0.1)
+        why = "stopped" if time.monotonic() < deadline else f"no frame after {timeout:g} s"
+        self.end("no frame", f"{why}: {self.finished} of {self.wanted} frames finished")
+
+    def end(self, status: str, reason: str = "", before: Callable[[], None] | None = None) -> NoReturn:
+        """Report and leave the process at once (freeglut's loop would keep it going), after
+        ``before``; only the first caller of the program and the watcher gets here."""
+        with self.ending:
+            if before is not None:
+                before()
+            self.report(status, reason)
+            sys.stdout.flush()
+            os._exit(0 if status == "frame" else 1)
 
 
 def _environment(run: _Run) -> tuple[Any, Any] | None:
@@ -105,11 +129,8 @@ def _capture_frames(run: _Run, out: Path, GL: Any, GLUT: Any) -> None:
         pixel_store(GL.GL_PACK_ALIGNMENT, 1)
         data = read_pixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
         pixels = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 4)[::-1]
-        Image.fromarray(pixels).save(out)
         run.size = [width, height]
-        run.report("frame")
-        sys.stdout.flush()
-        os._exit(0)
+        run.end("frame", before=lambda: Image.fromarray(pixels).save(out))
 
     def swap() -> None:
         capture(GL.GL_BACK)
@@ -196,6 +217,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--frames", type=int, default=1)
     parser.add_argument("--report", type=Path)
     parser.add_argument("--calls", action="store_true")
+    parser.add_argument("--timeout", type=float, default=120.0)
+    parser.add_argument("--stop-file", type=Path)
     parser.add_argument("program", type=Path)
     parser.add_argument("out", type=Path)
     parser.add_argument("arguments", nargs=argparse.REMAINDER)
@@ -207,21 +230,19 @@ def main(argv: list[str] | None = None) -> int:
     _capture_frames(run, args.out, *modules)
     if args.calls:
         _count_calls(run)
+    threading.Thread(target=run.watch, args=(args.timeout, args.stop_file), daemon=True).start()
     sys.argv = [str(args.program), *args.arguments]
     sys.path[0] = str(args.program.resolve().parent)  # as when the program is run itself
     try:
         runpy.run_path(str(args.program), run_name="__main__")
     except SystemExit as exit_request:
         if exit_request.code not in (None, 0):
-            run.report("exited", f"{args.program.name} exited with status {exit_request.code} "
-                                 f"after {run.finished} of {run.wanted} frames")
-            return 1
+            run.end("exited", f"{args.program.name} exited with status {exit_request.code} "
+                              f"after {run.finished} of {run.wanted} frames")
     except BaseException as error:  # noqa: BLE001 - the program's failure is the report
         text = "".join(traceback.format_exception(type(error), error, error.__traceback__))
-        run.report("raised", f"{text}\n{args.program.name} raised {type(error).__name__}: {error}")
-        return 1
-    run.report("no frame", f"{args.program.name} ended after {run.finished} of {run.wanted} frames")
-    return 1
+        run.end("raised", f"{text}\n{args.program.name} raised {type(error).__name__}: {error}")
+    run.end("no frame", f"{args.program.name} ended after {run.finished} of {run.wanted} frames")
 
 
 if __name__ == "__main__":
