@@ -57,7 +57,11 @@ def _run(args: argparse.Namespace) -> int:
 def _compare(args: argparse.Namespace) -> int:
     from fixedgl.porting.compare import compare_program, split_options
 
-    program_args, out, frame_count, calls, timeout = split_options(args.arguments)
+    try:
+        program_args, out, frame_count, calls, timeout = split_options(args.arguments)
+    except ValueError as error:
+        print(f"fixedgl compare: bad option: {error}", file=sys.stderr)
+        return 2
     return compare_program(args.program, program_args, out=out, frames=frame_count, calls=calls,
                            timeout=timeout)
 

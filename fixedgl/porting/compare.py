@@ -188,7 +188,7 @@ def compare_program(program: str, args: list[str], out: str | None = None, frame
         mesa_process.finish(wait=0)
         raise
     # A program that ended short of the frame on fixedgl most likely waits for events on freeglut.
-    mesa = mesa_process.finish(wait=SHORT_WAIT if ours.status == 4 or ours.frames < frames else None)
+    mesa = mesa_process.finish(wait=SHORT_WAIT if ours.frames < frames else None)
     print(f"{path.name}, frame {frames}: Mesa + freeglut (Xvfb) against fixedgl; files in {directory}")
     if calls:
         _report_calls(mesa, directory)
@@ -233,5 +233,5 @@ def split_options(words: list[str]) -> tuple[list[str], str | None, int, bool, f
             rest.append(word)
     program_args, out, frames, window = split_run_options(rest)
     if window:
-        raise ValueError("fixedgl compare runs headless: --window is an option of fixedgl run")
+        raise ValueError("--window is an option of fixedgl run; compare runs headless")
     return program_args, out, frames, calls, timeout
