@@ -100,7 +100,7 @@ class Framebuffer:
         mask = write_mask & STENCIL_MAX
         if mask and x1 > x0 and y1 > y0:
             block = self.stencil[y0:y1, x0:x1]
-            block[...] = (block & ~mask & STENCIL_MAX) | (value & mask)
+            block[...] = (block & (STENCIL_MAX & ~mask)) | (value & mask)
 
     def clear_accum(self, rgba: tuple[float, float, float, float], region: Rect) -> None:
         """Fill ``region`` with ``rgba`` (in [-1, 1]), converted as Mesa's FLOAT_TO_SHORT does."""
