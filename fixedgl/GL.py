@@ -41,3 +41,4 @@ from fixedgl.pyopengl import modules as _pyopengl_modules
 
 # A package, so that PyOpenGL's fixedgl.GL.ARB.*, .EXT.*, .VERSION.* modules import (_pyopengl_modules).
 __path__: list[str] = []
+__getattr__ = _pyopengl_modules.module_getattr(__name__)  # an absent name says what fixedgl.GL has

@@ -24,6 +24,7 @@ import types
 from typing import Any
 
 import fixedgl
+from fixedgl.pyopengl.modules import absent_name
 
 # The PyOpenGL release whose module surface fixedgl mirrors (3.1's; 4.0 keeps it).
 PYOPENGL_VERSION = "3.1.7"
@@ -93,6 +94,8 @@ class _Proxy(types.ModuleType):
     def __getattr__(self, name: str) -> Any:
         if name.startswith("__"):
             raise AttributeError(name)
+        if self.__name__ == "OpenGL.GL":
+            raise Unsupported(str(absent_name(self.__name__, name)), name=name, obj=self)
         raise Unsupported(f"fixedgl does not provide {self.__name__}.{name} (yet)", name=name, obj=self)
 
 

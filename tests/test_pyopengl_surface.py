@@ -414,3 +414,13 @@ def test_vbo_target_by_name():
     assert int(gl.glGetIntegerv(gl.GL_ELEMENT_ARRAY_BUFFER_BINDING)) == int(vbo)
     with pytest.raises(ValueError, match="GL_NOT_A_TARGET"):
         VBO(np.zeros(3), target="GL_NOT_A_TARGET")
+
+
+def test_implemented_functions_are_truthy_and_absent_names_say_what_fixedgl_has():
+    assert bool(gl.glGenBuffers) and bool(gl.glBegin) and bool(gl.glColor)
+    with pytest.raises(AttributeError, match="fixedgl does not provide fixedgl.GL.glNotAFunction") as raised:
+        gl.glNotAFunction  # noqa: B018
+    assert raised.value.name == "glNotAFunction" and "PyOpenGL's generic" in str(raised.value)
+    from fixedgl.GL import ARB  # a submodule, not an absent name
+
+    assert ARB.__name__ == "fixedgl.GL.ARB"

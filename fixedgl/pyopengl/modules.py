@@ -33,6 +33,26 @@ COVERAGE = (f"fixedgl provides {', '.join(f'OpenGL.GL.{v}.*' for v in VENDORS if
             f"as PyOpenGL names them, and OpenGL.GL.VERSION.GL_1_0 .. GL_2_1")
 
 
+def absent_name(module: str, name: str) -> AttributeError:
+    """The error for a name ``module`` (``OpenGL.GL``, ``fixedgl.GL`` ...) does not have: it names it
+    and says what fixedgl's GL namespace holds."""
+    return AttributeError(
+        f"fixedgl does not provide {module}.{name} (yet): its GL namespace has the GL 1.x functions "
+        f"fixedgl implements, PyOpenGL's generic, typed and ctypes names, and the GL 1.0-2.1 enums; "
+        f"extension names are in {module}.ARB / .EXT / .MESA / .SGIS modules", name=name)
+
+
+def module_getattr(module: str) -> Callable[[str], Any]:
+    """A module ``__getattr__`` that raises :func:`absent_name` (dunder names stay plain)."""
+
+    def __getattr__(name: str) -> Any:  # noqa: N807
+        if name.startswith("__"):
+            raise AttributeError(name)
+        raise absent_name(module, name)
+
+    return __getattr__
+
+
 def core_function(name: str) -> Callable[..., Any] | None:
     """fixedgl's GL function ``name``, or None when fixedgl does not provide it (yet)."""
     import fixedgl.GL
