@@ -645,3 +645,88 @@ def _color_sum(gl: GLModule) -> Any:
 
 
 add_scene("arrays-pixels-color-sum", _color_sum, width=SIZE, height=SIZE)
+
+
+def _edge_flags(gl: GLModule) -> Any:
+    """glEdgeFlagPointer: outlined quads whose second and fourth edges are hidden."""
+    _window_projection(gl)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    positions = np.array([[1.5, 1.5], [6.5, 1.5], [6.5, 6.5], [1.5, 6.5]], np.float32)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, positions)
+    gl.glEdgeFlagPointer(0, np.array([1, 0, 1, 0], np.uint8))
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_EDGE_FLAG_ARRAY)
+    gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+    return {"pixels": _pixels(gl), "edge_flag": get(gl, "GL_EDGE_FLAG", "glGetBooleanv"),
+            "errors": errors(gl)}
+
+
+def _interleaved_from_buffer(gl: GLModule) -> Any:
+    """glInterleavedArrays(GL_C4UB_V3F) with the pointer an offset into a buffer."""
+    _window_projection(gl)
+    gl.glShadeModel(gl.GL_FLAT)
+    records = np.zeros(12, dtype=[("color", np.uint8, 4), ("position", np.float32, 3)])
+    records["color"], records["position"] = QUAD_COLORS, QUADS
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 4)
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, 16 + records.nbytes, None, gl.GL_STATIC_DRAW)
+    gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 16, records.nbytes, records)
+    gl.glSecondaryColorPointer(3, gl.GL_FLOAT, 0, 0)
+    gl.glEnableClientState(gl.GL_SECONDARY_COLOR_ARRAY)
+    gl.glEnableClientState(gl.GL_FOG_COORD_ARRAY)
+    gl.glEnableClientState(gl.GL_INDEX_ARRAY)
+    gl.glInterleavedArrays(gl.GL_C4UB_V3F, 0, ctypes.c_void_p(16))
+    gl.glDrawArrays(gl.GL_QUADS, 0, 12)
+    return {"pixels": _pixels(gl), "state": array_state(gl), "errors": errors(gl)}
+
+
+ELEMENT_ARRAYS: dict[str, Call] = {
+    "GL_COLOR_ARRAY": lambda gl: gl.glColorPointer(4, gl.GL_FLOAT, 0, np.array([[0.5, 0.25, 1.0, 0.75]] * 2,
+                                                                               np.float32)),
+    "GL_SECONDARY_COLOR_ARRAY": lambda gl: gl.glSecondaryColorPointer(
+        3, gl.GL_UNSIGNED_BYTE, 0, np.array([[0, 0, 0], [255, 51, 102]], np.uint8)),
+    "GL_FOG_COORD_ARRAY": lambda gl: gl.glFogCoordPointer(gl.GL_FLOAT, 0, np.array([1.0, 3.5], np.float32)),
+    "GL_INDEX_ARRAY": lambda gl: gl.glIndexPointer(gl.GL_FLOAT, 0, np.array([0.0, 6.0], np.float32)),
+}
+
+
+def _array_element_current(caps: tuple[str, ...]) -> SceneFunction:
+    """glArrayElement leaves the current attributes at the element's values."""
+
+    def run(gl: GLModule) -> Any:
+        for cap in caps:
+            ELEMENT_ARRAYS[cap](gl)
+            gl.glEnableClientState(getattr(gl, cap))
+        gl.glBegin(gl.GL_POINTS)
+        gl.glArrayElement(1)
+        gl.glEnd()
+        return {"current": current_attributes(gl), "errors": errors(gl)}
+
+    return run
+
+
+def _elements_in_list(gl: GLModule) -> None:
+    """glDrawElements from an element buffer compiled into a list: the indices are read then."""
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, 2)
+    indices = np.array([0, 1, 2, 3, 8, 9, 10, 11], np.uint32)
+    gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, indices.nbytes, indices, gl.GL_STATIC_DRAW)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glDrawElements(gl.GL_QUADS, 8, gl.GL_UNSIGNED_INT, None)
+    gl.glEndList()
+    gl.glBufferSubData(gl.GL_ELEMENT_ARRAY_BUFFER, 0, 16, np.array([4, 5, 6, 7], np.uint32))
+    gl.glCallList(1)
+
+
+add_scene("arrays-pixels-edge-flags", _edge_flags, width=SIZE, height=SIZE)
+add_scene("arrays-pixels-interleaved-buffer", _interleaved_from_buffer, width=SIZE, height=SIZE)
+add_scene("arrays-array-element-current", _array_element_current(
+    ("GL_COLOR_ARRAY", "GL_SECONDARY_COLOR_ARRAY", "GL_FOG_COORD_ARRAY")))
+add_scene("arrays-array-element-index", _array_element_current(("GL_INDEX_ARRAY",)))
+add_scene("arrays-array-element-fog-and-index",
+          _array_element_current(("GL_FOG_COORD_ARRAY", "GL_INDEX_ARRAY")),
+          mesa_divergence="Mesa 22.3 bug: with the fog coordinate and color index arrays both enabled, "
+                          "glArrayElement leaves the index value in GL_CURRENT_FOG_COORD too")
+add_scene("arrays-pixels-elements-in-list", _vbo_scene(_elements_in_list), width=SIZE, height=SIZE)
+add_scene("arrays-get-pointer-feedback-select", after(
+    lambda gl: (gl.glFeedbackBuffer(8, gl.GL_2D), gl.glSelectBuffer(8)),
+    lambda gl: [int(gl.glGetPointerv(getattr(gl, p))) != 0
+                for p in ("GL_FEEDBACK_BUFFER_POINTER", "GL_SELECTION_BUFFER_POINTER")]))

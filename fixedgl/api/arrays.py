@@ -8,6 +8,7 @@ specifies, and the list keeps the vertices.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -111,22 +112,33 @@ def glEdgeFlagPointer(ctx: Context, stride: int, pointer: Any) -> None:
                  int(stride), pointer)
 
 
-# glGetPointerv's pnames and the array each names.
+def _address(buffer: Any) -> int:
+    """Where a numpy buffer's memory is (0: no buffer)."""
+    return int(buffer.__array_interface__["data"][0]) if isinstance(buffer, np.ndarray) else 0
+
+
+# glGetPointerv's pnames: the arrays', and the feedback and selection buffers'.
 POINTER_PNAMES = {
     gl.GL_VERTEX_ARRAY_POINTER: "vertex", gl.GL_NORMAL_ARRAY_POINTER: "normal",
     gl.GL_COLOR_ARRAY_POINTER: "color", gl.GL_SECONDARY_COLOR_ARRAY_POINTER: "secondary_color",
     gl.GL_FOG_COORD_ARRAY_POINTER: "fog_coord", gl.GL_INDEX_ARRAY_POINTER: "index",
     gl.GL_TEXTURE_COORD_ARRAY_POINTER: "texcoord", gl.GL_EDGE_FLAG_ARRAY_POINTER: "edge_flag",
 }
+POINTER_READERS: dict[int, Callable[[Context], int]] = {
+    **{pname: (lambda c, which=which: getattr(c.arrays, which).pointer)
+       for pname, which in POINTER_PNAMES.items()},
+    gl.GL_FEEDBACK_BUFFER_POINTER: lambda c: _address(c.feedback.buffer),
+    gl.GL_SELECTION_BUFFER_POINTER: lambda c: _address(c.selection.buffer),
+}
 
 
 @entry_point(listable=False)
 def glGetPointerv(ctx: Context, pname: int) -> np.uint64:
-    """An array's pointer as PyOpenGL 3.1+/4.0 returns it: a numpy uint64, the byte offset for an
-    array in a buffer object, else the address of the memory the array reads (0: none)."""
-    if pname not in POINTER_PNAMES:
-        raise invalid_enum(f"glGetPointerv: {pname!r} is not an array pointer")
-    return np.uint64(getattr(ctx.arrays, POINTER_PNAMES[pname]).pointer)
+    """A pointer as PyOpenGL 3.1+/4.0 returns it: a numpy uint64, the byte offset for an array in a
+    buffer object, else the address of the memory it names (0: none)."""
+    if pname not in POINTER_READERS:
+        raise invalid_enum(f"glGetPointerv: {pname!r} is not a pointer")
+    return np.uint64(POINTER_READERS[pname](ctx))
 
 
 def _typed_pointer(name: str, which: str, gl_type: int, dtype: type, sizes: tuple[int, ...]) -> Any:
