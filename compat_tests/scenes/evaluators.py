@@ -513,8 +513,8 @@ def _rendered_current(gl: GLModule, draw: Call) -> JSON:
 
 def _feedback_current(gl: GLModule) -> JSON:
     _curve_setup(gl)
-    gl.glColor4f(0.25, 0.5, 0.75, 1.0)
-    feedback(gl, lambda g: g.glEvalMesh1(g.GL_POINT, 0, 1))
+    gl.glMapGrid1f(12, 0.0, 1.0)
+    feedback(gl, lambda g: g.glEvalMesh1(g.GL_POINT, 0, 12), "GL_3D_COLOR_TEXTURE")
     return {"current": _current(gl), "errors": errors(gl)}
 
 
@@ -524,13 +524,16 @@ add_scene("eval_mesa_bug_feedback_current", _feedback_current, width=WIDTH, heig
     "GL 2.1 section 5.1 (and Mesa in GL_RENDER mode, and fixedgl) leave the current values unchanged"))
 
 
-def _mesh1(mode: str, vertex4: bool = False, order: int = 4) -> SceneFunction:
+def _mesh1(mode: str, vertex4: bool = False, order: int = 4,
+           second_grid: tuple[float, float] = (1.25, -0.5)) -> SceneFunction:
+    """``second_grid``: the domain of the second grid (by default beyond the map's, reversed)."""
+
     def run(gl: GLModule) -> JSON:
         _curve_setup(gl, order, vertex4)
         gl.glMapGrid1f(12, 0.0, 1.0)
         current = _rendered_current(gl, lambda g: g.glEvalMesh1(getattr(g, mode), 0, 12))
         whole = feedback(gl, lambda g: g.glEvalMesh1(getattr(g, mode), 0, 12), "GL_3D_COLOR_TEXTURE")
-        gl.glMapGrid1f(5, 1.25, -0.5)  # beyond the map's domain, reversed, a sub-range
+        gl.glMapGrid1f(5, *second_grid)
         part = feedback(gl, lambda g: g.glEvalMesh1(getattr(g, mode), 1, 4), "GL_3D_COLOR_TEXTURE")
         empty = feedback(gl, lambda g: g.glEvalMesh1(getattr(g, mode), 3, 2))
         return {"whole": whole, "part": part, "empty": empty, "current": current, "errors": errors(gl)}
@@ -541,7 +544,9 @@ def _mesh1(mode: str, vertex4: bool = False, order: int = 4) -> SceneFunction:
 register("eval_fb_mesh1_point", _mesh1("GL_POINT"))
 register("eval_fb_mesh1_line", _mesh1("GL_LINE"))
 register("eval_fb_mesh1_line_vertex4", _mesh1("GL_LINE", vertex4=True))
-register("eval_fb_mesh1_line_order30", _mesh1("GL_LINE", order=30))
+# Order 30 within the domain: beyond it the texture coordinates grow to hundreds, and those of
+# clipped vertices then differ by more than TEXCOORD_TOL (float32 clipping in Mesa).
+register("eval_fb_mesh1_line_order30", _mesh1("GL_LINE", order=30, second_grid=(0.75, 0.0)))
 register("eval_fb_mesh1_line_order1", _mesh1("GL_LINE", order=1))
 
 
@@ -598,7 +603,12 @@ def _coords(gl: GLModule) -> JSON:
     _patch_setup(gl, 3, 4)
     gl.glColor4f(0.25, 0.5, 0.75, 1.0)
     gl.glNormal3f(0.0, 0.6, 0.8)
-    gl.glTexCoord4f(0.5, 0.25, 0.125, 2.0)
+    gl.glTexCoord2f(0.5, 0.25)
+    # Mesa 22.3 gives the glVertex calls after a glEvalCoord of a texture map, and the current texture
+    # coordinates after the primitive, stale values (the spec leaves them unchanged; fixedgl does):
+    # texture maps are tested in the glEvalMesh scenes, where no glVertex follows.
+    gl.glDisable(gl.GL_MAP1_TEXTURE_COORD_2)
+    gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_2)
 
     def draw(g: GLModule) -> None:
         g.glBegin(g.GL_LINE_STRIP)
@@ -624,6 +634,7 @@ def _coords(gl: GLModule) -> JSON:
 
 
 register("eval_fb_coords", _coords)
+
 
 
 def _coords_partial_maps(gl: GLModule) -> JSON:
