@@ -94,9 +94,9 @@ def build(key: str, fullname: str) -> types.ModuleType:
     available.__name__ = available.__qualname__ = init_name
     available.__doc__ = f"Whether fixedgl provides {extension} (PyOpenGL's availability check)."
     namespace[init_name] = available
-    namespace["EXTENSION_NAME"] = extension
     module.__dict__.update(namespace)
     module.__all__ = sorted(namespace)
+    module._EXTENSION_NAME = extension  # as PyOpenGL's modules have it
     return module
 
 
