@@ -21,7 +21,7 @@ from compat_tests.scenes.common import errors
 
 Call = Callable[[GLModule], Any]
 BAD_ENUM = 0x1234
-STATE_GETTERS = ("glGetFloatv", "glGetIntegerv", "glGetBooleanv")
+STATE_GETTERS = ("glGetFloatv", "glGetIntegerv", "glGetBooleanv", "glGetDoublev")
 
 
 @dataclass(frozen=True)
@@ -99,6 +99,8 @@ FOG = Area(
     pnames=("GL_FOG_MODE", "GL_FOG_DENSITY", "GL_FOG_START", "GL_FOG_END", "GL_FOG_INDEX",
             "GL_FOG_COLOR", "GL_FOG_COORD_SRC"),
     enables=("GL_FOG",), bit="GL_FOG_BIT", attrib_skip=("GL_FOG_COORD_SRC",),
+    # Mesa 22.3 compiles glFogi(GL_FOG_COLOR, c) as glFogiv with a 4-value array: it reads past c.
+    list_skip=("glFogi-GL_FOG_COLOR",),
     calls={
         "glFogi-GL_FOG_MODE-GL_LINEAR": lambda gl: gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR),
         "glFogf-GL_FOG_MODE-GL_EXP2": lambda gl: gl.glFogf(gl.GL_FOG_MODE, float(gl.GL_EXP2)),
@@ -115,6 +117,8 @@ FOG = Area(
         "glFogfv-GL_FOG_COLOR": lambda gl: gl.glFogfv(gl.GL_FOG_COLOR, (0.25, 0.5, 0.75, 1.0)),
         "glFogfv-GL_FOG_COLOR-out_of_range": lambda gl: gl.glFogfv(gl.GL_FOG_COLOR, (-0.5, 1.5, 0.5, 2.0)),
         "glFogiv-GL_FOG_COLOR": lambda gl: gl.glFogiv(gl.GL_FOG_COLOR, (2**30, -(2**30), 2**31 - 1, 0)),
+        "glFogf-GL_FOG_COLOR": lambda gl: gl.glFogf(gl.GL_FOG_COLOR, 0.5),
+        "glFogi-GL_FOG_COLOR": lambda gl: gl.glFogi(gl.GL_FOG_COLOR, 2**30),
         "glFogi-GL_FOG_COORD_SRC": lambda gl: gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD),
         "glFogf-GL_FOG_COORD_SRC-depth": lambda gl: (gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD),
                                                      gl.glFogf(gl.GL_FOG_COORD_SRC,
@@ -334,6 +338,8 @@ POINT = Area(
         "glPointParameteri-GL_POINT_SPRITE_COORD_ORIGIN": lambda gl: gl.glPointParameteri(
             gl.GL_POINT_SPRITE_COORD_ORIGIN, gl.GL_LOWER_LEFT),
         "glPointParameteriv-GL_POINT_SIZE_MIN": lambda gl: gl.glPointParameteriv(gl.GL_POINT_SIZE_MIN, [6]),
+        "glPointParameterf-GL_POINT_DISTANCE_ATTENUATION": lambda gl: gl.glPointParameterf(
+            gl.GL_POINT_DISTANCE_ATTENUATION, 2.0),
     },
     bad_calls={
         "glPointParameterf-bad_pname": lambda gl: gl.glPointParameterf(BAD_ENUM, 1.0),
@@ -632,3 +638,49 @@ def _read_buffer_none(gl: GLModule) -> Any:
 
 
 add_scene("fragment-read_buffer-none-glReadPixels", _read_buffer_none)
+
+
+def _stencil_clears(gl: GLModule) -> Any:
+    """glClear(GL_STENCIL_BUFFER_BIT) through the write mask and the scissor box, read back with
+    glReadPixels(GL_STENCIL_INDEX); clear values above the buffer's 8 bits and negative ones."""
+
+    def stencil() -> list[int]:
+        data = gl.glReadPixels(0, 0, 4, 4, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE)
+        return list(data) if isinstance(data, (bytes, bytearray)) else [int(v) for v in bytes(data)]
+
+    found = {}
+    gl.glClearStencil(0xC3)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    found["full"] = stencil()
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(1, 1, 2, 3)
+    gl.glStencilMask(0x3C)
+    gl.glClearStencil(0x1A5)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    found["masked_scissored"] = stencil()
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glStencilMask(0xFFFFFFFF)
+    gl.glClearStencil(-2)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    found["negative"] = stencil()
+    return {"stencil": found, "errors": errors(gl)}
+
+
+add_scene("fragment-stencil_buffer-clears", _stencil_clears)
+
+
+def _argument_forms(gl: GLModule) -> Any:
+    """numpy arrays and ctypes arrays as the vector arguments, as PyOpenGL takes them."""
+    import ctypes
+
+    import numpy as np
+
+    gl.glFogfv(gl.GL_FOG_COLOR, np.array([0.125, 0.25, 0.5, 0.75], dtype=np.float32))
+    gl.glFogiv(gl.GL_FOG_END, np.array([9], dtype=np.int32))
+    gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, np.array([0.5, 0.125, 2.0]))
+    gl.glPointParameterfv(gl.GL_POINT_SIZE_MAX, (ctypes.c_float * 1)(7.5))
+    gl.glPolygonStipple(np.frombuffer(STIPPLE, dtype=np.uint8))
+    return {"fog": read(gl, FOG), "point": read(gl, POINT), "stipple": stipple(gl), "errors": errors(gl)}
+
+
+add_scene("fragment-argument_forms", _argument_forms)

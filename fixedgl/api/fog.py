@@ -1,8 +1,8 @@
 """glFog{f,i}[v]: the fog parameters (GL 2.1 section 3.10), kept, validated and queryable.
 
 Fog is state only for now: the rasterizer does not apply it yet. As in Mesa, the scalar forms
-read the parameter as the first of four (the others zero), the integer forms convert GL_FOG_COLOR
-with GL's signed-integer mapping and every other parameter as a plain number.
+read the parameter as the first of four (the others zero), glFogiv converts GL_FOG_COLOR with GL's
+signed-integer mapping, and every other integer (glFogi's color too) is converted as a plain number.
 """
 
 from __future__ import annotations
@@ -74,7 +74,7 @@ def glFogf(ctx: Context, pname: int, param: float) -> None:
 
 @entry_point()
 def glFogi(ctx: Context, pname: int, param: int) -> None:
-    _fog_integers(ctx, "glFogi", pname, _padded((float(convert.integer("glFogi", param)),)))
+    _set_fog(ctx, "glFogi", pname, _padded((float(convert.integer("glFogi", param)),)))
 
 
 @entry_point()
@@ -85,13 +85,9 @@ def glFogfv(ctx: Context, pname: int, params: Any) -> None:
 @entry_point()
 def glFogiv(ctx: Context, pname: int, params: Any) -> None:
     values = tuple(float(int(v)) for v in convert.vector("glFogiv", params, _count(pname)))
-    _fog_integers(ctx, "glFogiv", pname, _padded(values))
-
-
-def _fog_integers(ctx: Context, call: str, pname: int, values: tuple[float, ...]) -> None:
     if pname == gl.GL_FOG_COLOR:
         values = convert.normalized_signed(values, 32)
-    _set_fog(ctx, call, pname, values)
+    _set_fog(ctx, "glFogiv", pname, _padded(values))
 
 
 QUERIES = {
