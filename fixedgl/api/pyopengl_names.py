@@ -19,7 +19,7 @@ import numpy as np
 
 from fixedgl import constants as gl
 from fixedgl.pyopengl import error as _error
-from fixedgl.pyopengl.arrays.arraydatatype import GL_CONSTANT_TO_ARRAY_TYPE, ArrayDatatype, buffer_offset
+from fixedgl.pyopengl.arrays.arraydatatype import GL_CONSTANT_TO_ARRAY_TYPE, ArrayDatatype
 from fixedgl.pyopengl.types import *  # noqa: F403
 from fixedgl.pyopengl.types import __all__ as _type_names
 
@@ -221,6 +221,6 @@ globals().update(VERSION_CHECKS)
 __all__ = [
     *_type_names, *ALIASES, *TYPED, *VERSION_CHECKS,
     "ArgumentError", "ArrayDatatype", "Error", "GLUError", "GLUTError", "GLUTerror", "GLUerror", "GLerror",
-    "buffer_offset", "glColor", "glMaterial", "glRasterPos", "glTexParameter",
+    "glColor", "glMaterial", "glRasterPos", "glTexParameter",
     "glVertex",
 ]
