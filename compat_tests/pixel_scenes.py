@@ -647,3 +647,61 @@ def accumulation(gl: GLModule) -> None:
     gl.glScissor(0, 0, 64, 64)
     gl.glColorMask(gl.GL_TRUE, gl.GL_FALSE, gl.GL_TRUE, gl.GL_TRUE)
     gl.glAccum(gl.GL_RETURN, 2.0)
+
+
+# The control points of the Red Book's bezsurf / bezmesh (a 4 x 4 bicubic patch over [-1.5, 1.5]^2).
+BEZIER_PATCH = [[[-1.5, -1.5, 4.0], [-0.5, -1.5, 2.0], [0.5, -1.5, -1.0], [1.5, -1.5, 2.0]],
+                [[-1.5, -0.5, 1.0], [-0.5, -0.5, 3.0], [0.5, -0.5, 0.0], [1.5, -0.5, -1.0]],
+                [[-1.5, 0.5, 4.0], [-0.5, 0.5, 0.0], [0.5, 0.5, 3.0], [1.5, 0.5, 4.0]],
+                [[-1.5, 1.5, -2.0], [-0.5, 1.5, -2.0], [0.5, 1.5, 0.0], [1.5, 1.5, -1.0]]]
+
+
+@pixel_scene(192, 192)
+def bezier_surface_lit(gl: GLModule) -> None:
+    """A filled bicubic Bézier patch (glMap2f, glMapGrid2f, glEvalMesh2(GL_FILL)) lit with
+    GL_AUTO_NORMAL normals, two-sided, depth tested (the Red Book's bezmesh)."""
+    clear(gl)
+    perspective(gl, 40.0, 1.0, 1.0, 30.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    light_setup(gl, (0.0, 0.0, 2.0, 1.0))
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    material(gl, (0.6, 0.6, 0.2, 1.0), 50.0, "GL_FRONT")
+    material(gl, (0.2, 0.5, 0.8, 1.0), 30.0, "GL_BACK")
+    gl.glTranslatef(0.0, 0.0, -10.0)
+    gl.glRotatef(-60.0, 1.0, 0.0, 0.0)
+    gl.glRotatef(30.0, 0.0, 0.0, 1.0)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, np.array(BEZIER_PATCH, dtype=np.float32))
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+    gl.glMapGrid2f(20, 0.0, 1.0, 20, 0.0, 1.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 20, 0, 20)
+
+
+@pixel_scene()
+def bezier_curves_and_colored_mesh(gl: GLModule) -> None:
+    """A colored patch (GL_MAP2_COLOR_4) as lines and points over a filled one, and a Bézier curve
+    drawn with glEvalCoord1f in a line strip (the Red Book's bezcurve)."""
+    clear(gl, (0.0, 0.0, 0.0, 1.0))
+    ortho(gl, 2.0, 2.0)
+    gl.glTranslatef(1.0, 1.0, 0.0)
+    net = np.array(BEZIER_PATCH, dtype=np.float32) * np.float32(0.5)
+    net[..., 2] = 0.0
+    colors = np.array([[[1, 0, 0, 1], [0, 1, 0, 1]], [[0, 0, 1, 1], [1, 1, 0, 1]]], dtype=np.float32)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, net)
+    gl.glMap2f(gl.GL_MAP2_COLOR_4, 0.0, 1.0, 0.0, 1.0, colors)
+    gl.glEnable(gl.GL_MAP2_VERTEX_3)
+    gl.glEnable(gl.GL_MAP2_COLOR_4)
+    gl.glMapGrid2f(8, 0.0, 1.0, 8, 0.0, 1.0)
+    gl.glEvalMesh2(gl.GL_FILL, 0, 4, 0, 8)
+    gl.glEvalMesh2(gl.GL_LINE, 4, 8, 0, 8)
+    gl.glPointSize(3.0)
+    gl.glEvalMesh2(gl.GL_POINT, 0, 8, 0, 8)
+    curve = np.array([[-0.9, -0.9, 0.0], [-0.4, 0.9, 0.0], [0.4, -0.9, 0.0], [0.9, 0.9, 0.0]], "f")
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, curve)
+    gl.glEnable(gl.GL_MAP1_VERTEX_3)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    gl.glLineWidth(2.0)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    for i in range(31):
+        gl.glEvalCoord1f(i / 30.0)
+    gl.glEnd()

@@ -51,7 +51,8 @@ def get_map(gl: GLModule, target: str, query: str, getter: str = "glGetMapfv") -
 
 
 def map_state(gl: GLModule, target: str, getters: tuple[str, ...] = ("glGetMapfv",)) -> dict[str, Any]:
-    return {f"{getter}/{query}": get_map(gl, target, query, getter) for getter in getters for query in QUERIES}
+    return {f"{getter}/{query}": get_map(gl, target, query, getter)
+            for getter in getters for query in QUERIES}
 
 
 def grid_state(gl: GLModule, getters: tuple[str, ...] = GETTERS) -> dict[str, Any]:
@@ -184,7 +185,8 @@ def _set_every_map(form: str) -> SceneFunction:
             k, uorder, vorder = components(target), 1 + n % 3, 2 + n % 4
             pts = points((uorder, vorder, k), 10 + n, 3.5)
             if form == "pyopengl":
-                getattr(gl, "glMap2f" if n % 2 else "glMap2d")(getattr(gl, target), 0.5, -2.5, -n - 1.0, n + 0.5, pts)
+                set_map = getattr(gl, "glMap2f" if n % 2 else "glMap2d")
+                set_map(getattr(gl, target), 0.5, -2.5, -n - 1.0, n + 0.5, pts)
             else:
                 # u-major with padding after each point and each row: vstride = k + 1, ustride larger.
                 vstride, ustride = k + 1, (k + 1) * vorder + 3
@@ -194,7 +196,8 @@ def _set_every_map(form: str) -> SceneFunction:
                         flat[i * ustride + j * vstride:i * ustride + j * vstride + k] = pts[i, j]
                 base = c_form(gl, "glMap2f" if n % 2 else "glMap2d")
                 array = flat if n % 2 else flat.astype(np.float64)
-                base(getattr(gl, target), 0.5, -2.5, ustride, uorder, -n - 1.0, n + 0.5, vstride, vorder, array)
+                base(getattr(gl, target), 0.5, -2.5, ustride, uorder, -n - 1.0, n + 0.5, vstride, vorder,
+                     array)
         return {"errors": errors(gl),
                 "maps": {t: map_state(gl, t, tuple(MAP_GETTERS)) for t in MAP1_TARGETS + MAP2_TARGETS}}
 
@@ -255,9 +258,10 @@ def _map1(target: str, u1: float = 0.0, u2: float = 1.0, order: int = 3, stride:
     def call(gl: GLModule) -> None:
         target_value = getattr(gl, target) if isinstance(target, str) else target
         width = k if k is not None else (components(target) if isinstance(target, str) else 3)
-        size = max(order, 1) * (stride or width) + 4
+        stride_value = width if stride is None else stride
+        size = max(order, 1) * max(stride_value, width) + 4
         data = np.arange(size, dtype=np.float32) / 8
-        c_form(gl, name)(target_value, u1, u2, stride or width, order, data)
+        c_form(gl, name)(target_value, u1, u2, stride_value, order, data)
 
     return call
 
@@ -551,7 +555,8 @@ register("eval_fb_mesh1_line_order1", _mesh1("GL_LINE", order=1))
 
 
 def _mesh2(mode: str, uorder: int = 4, vorder: int = 4, k: int = 3, lit: bool = False,
-           auto_normal: bool = False, normal_map: bool = False, polygon_mode: str | None = None) -> SceneFunction:
+           auto_normal: bool = False, normal_map: bool = False,
+           polygon_mode: str | None = None) -> SceneFunction:
     def run(gl: GLModule) -> JSON:
         _patch_setup(gl, uorder, vorder, k, colors=not lit)
         if lit:
@@ -573,7 +578,8 @@ def _mesh2(mode: str, uorder: int = 4, vorder: int = 4, k: int = 3, lit: bool = 
             gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, polygon_mode))
         gl.glMapGrid2f(5, 0.0, 1.0, 4, 0.0, 1.0)
         current = _rendered_current(gl, lambda g: g.glEvalMesh2(getattr(g, mode), 0, 5, 0, 4))
-        whole = feedback(gl, lambda g: g.glEvalMesh2(getattr(g, mode), 0, 5, 0, 4), "GL_3D_COLOR_TEXTURE", 16384)
+        whole = feedback(gl, lambda g: g.glEvalMesh2(getattr(g, mode), 0, 5, 0, 4), "GL_3D_COLOR_TEXTURE",
+                         16384)
         gl.glMapGrid2f(4, 1.0, 0.0, 3, -0.25, 1.25)
         part = feedback(gl, lambda g: g.glEvalMesh2(getattr(g, mode), 1, 3, 2, 3), "GL_3D_COLOR_TEXTURE")
         empty = feedback(gl, lambda g: g.glEvalMesh2(getattr(g, mode), 2, 1, 0, 3))
@@ -643,8 +649,8 @@ def _coords_partial_maps(gl: GLModule) -> JSON:
     _curve_setup(gl, colors=False)
     gl.glMap1f(gl.GL_MAP1_TEXTURE_COORD_1, 0.0, 1.0, np.array([[0.25], [0.75]], np.float32))
     gl.glMap1f(gl.GL_MAP1_TEXTURE_COORD_3, 0.0, 1.0, points((3, 3), 8))
-    gl.glMap1f(gl.GL_MAP1_VERTEX_4, 0.0, 1.0, np.array([[0.5, 0.5, 0.0, 2.0], [-0.5, 0.5, 0.0, 1.0]], np.float32))
-    gl.glMap1f(gl.GL_MAP1_COLOR_4, 0.0, 1.0, np.array([[1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.5]], np.float32))
+    gl.glMap1f(gl.GL_MAP1_VERTEX_4, 0.0, 1.0, np.array([[0.5, 0.5, 0.0, 2.0], [-0.5, 0.5, 0.0, 1.0]], "f"))
+    gl.glMap1f(gl.GL_MAP1_COLOR_4, 0.0, 1.0, np.array([[1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.5]], "f"))
     gl.glEnable(gl.GL_MAP1_COLOR_4)
     found = {}
 
@@ -704,7 +710,8 @@ def _mesh_in_list(gl: GLModule) -> JSON:
     gl.glEvalPoint2(1, 1)
     gl.glEnd()
     gl.glEndList()
-    return {"capture": feedback(gl, lambda g: g.glCallList(name), "GL_3D_COLOR_TEXTURE"), "errors": errors(gl)}
+    capture = feedback(gl, lambda g: g.glCallList(name), "GL_3D_COLOR_TEXTURE")
+    return {"capture": capture, "errors": errors(gl)}
 
 
 register("eval_fb_mesh_in_list", _mesh_in_list)

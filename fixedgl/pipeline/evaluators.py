@@ -209,9 +209,9 @@ def evaluate_surface(bezier: Map, u: np.ndarray, v: np.ndarray,
 def grid_parameters(start: float, step: float, first: int, last: int) -> np.ndarray:
     """The parameters glEvalMesh visits for i = first .. last: ``start + first * step``, then
     ``step`` added once per point, in float32 (as Mesa's loop accumulates them)."""
-    value = F32(F32(start) + F32(first) * F32(step))
     values = []
     with np.errstate(invalid="ignore", over="ignore"):
+        value = F32(F32(start) + F32(first) * F32(step))
         for _ in range(max(0, last - first + 1)):
             values.append(value)
             value = F32(value + F32(step))
