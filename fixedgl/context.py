@@ -32,6 +32,8 @@ from fixedgl.pipeline.state import (
 from fixedgl.raster.pixel_state import PixelMapState, PixelTransferState, RasterPositionState
 from fixedgl.raster.rasterizer import Rasterizer
 from fixedgl.raster.state import (
+    ACCUM_BITS,
+    STENCIL_BITS,
     TEXTURE_UNIT_CAPABILITIES,
     AccumState,
     ColorBufferState,
@@ -100,18 +102,25 @@ class Capabilities(dict):
 
 
 class Context:
-    """The complete state of one fixedgl GL context."""
+    """The complete state of one fixedgl GL context.
 
-    def __init__(self, width: int = 640, height: int = 480) -> None:
+    Its window has an RGBA8 color buffer and a 24-bit depth buffer; ``stencil`` and ``accum``
+    choose whether it also has an 8-bit stencil buffer and a 16-bit accumulation buffer (by
+    default it has both, as the OSMesa context fixedgl is compared with).
+    """
+
+    def __init__(self, width: int = 640, height: int = 480, *, stencil: bool = True,
+                 accum: bool = True) -> None:
         # The two parts of :attr:`version`; set first, the setters below bump them.
         self.lighting_version = 0
         self.attribute_version = 0
         self.width, self.height = width, height
+        self.stencil_bits = STENCIL_BITS if stencil else 0
+        self.accum_bits = ACCUM_BITS if accum else 0
         self._lighting = LightingState()
         self._current = CurrentState()
         # Texture units (GL 1.3): the active unit glActiveTexture selects, set before the enables.
-        self.active_texture = 0
-        self.client_active_texture = 0
+        self.active_texture = 0  # (the client active texture unit is in self.arrays)
         self.enabled: dict[int, bool] = Capabilities(CAPABILITIES, self.touch, lambda: self.active_texture)
         self.polygon = PolygonState()
         self.matrix_mode: int = gl.GL_MODELVIEW
@@ -183,6 +192,15 @@ class Context:
     @property
     def current_stack(self) -> MatrixStack:
         return self.stacks[self.matrix_mode]
+
+    @property
+    def client_active_texture(self) -> int:
+        """glClientActiveTexture's unit: client array state, kept with the arrays it selects."""
+        return self.arrays.client_active_texture
+
+    @client_active_texture.setter
+    def client_active_texture(self, unit: int) -> None:
+        self.arrays.client_active_texture = unit
 
     @property
     def in_begin_end(self) -> bool:

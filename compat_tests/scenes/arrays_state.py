@@ -372,12 +372,13 @@ def _change_client_state(gl: GLModule) -> None:
     _enable_then_disable_some(gl)
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 2)
     gl.glPixelStorei(gl.GL_PACK_ROW_LENGTH, 5)
+    gl.glClientActiveTexture(gl.GL_TEXTURE1)
 
 
 def client_state(gl: GLModule) -> dict[str, Any]:
     return {**array_state(gl), **{pname: get(gl, pname, "glGetIntegerv") for pname in (
         "GL_UNPACK_ALIGNMENT", "GL_PACK_ROW_LENGTH", "GL_PIXEL_PACK_BUFFER_BINDING",
-        "GL_PIXEL_UNPACK_BUFFER_BINDING")}}
+        "GL_PIXEL_UNPACK_BUFFER_BINDING", "GL_CLIENT_ACTIVE_TEXTURE")}}
 
 
 def _push_client(bits: str) -> SceneFunction:

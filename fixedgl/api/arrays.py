@@ -125,7 +125,7 @@ POINTER_PNAMES = {
     gl.GL_TEXTURE_COORD_ARRAY_POINTER: "texcoord", gl.GL_EDGE_FLAG_ARRAY_POINTER: "edge_flag",
 }
 POINTER_READERS: dict[int, Callable[[Context], int]] = {
-    **{pname: (lambda c, which=which: getattr(c.arrays, which).pointer)
+    **{pname: (lambda c, which=which: c.arrays.pointer(which).pointer)
        for pname, which in POINTER_PNAMES.items()},
     gl.GL_FEEDBACK_BUFFER_POINTER: lambda c: _address(c.feedback.buffer),
     gl.GL_SELECTION_BUFFER_POINTER: lambda c: _address(c.selection.buffer),
@@ -196,6 +196,7 @@ def array_batch(ctx: Context, mode: int, indices: np.ndarray) -> VertexBatch:
         filled[:, :values.shape[1]] = values
         return filled
 
+    texcoord = arrays.texcoords[0]  # the pipeline draws with unit 0's coordinates
     edge = (arrays.edge_flag.read(indices)[:, 0] != 0 if arrays.edge_flag.readable
             else np.full(count, current.edge_flag))
     return VertexBatch(
@@ -204,8 +205,8 @@ def array_batch(ctx: Context, mode: int, indices: np.ndarray) -> VertexBatch:
         normals=attribute(arrays.normal, current.normal, 3),
         colors=attribute(arrays.color, current.color[:3] + (1.0,), 4) if arrays.color.enabled
         else attribute(arrays.color, current.color, 4),
-        texcoords=attribute(arrays.texcoord, (0.0, 0.0, 0.0, 1.0), 4) if arrays.texcoord.enabled
-        else attribute(arrays.texcoord, current.texture_coords, 4),
+        texcoords=attribute(texcoord, (0.0, 0.0, 0.0, 1.0), 4) if texcoord.enabled
+        else attribute(texcoord, current.texture_coords, 4),
         edge_flags=edge,
     )
 
@@ -326,7 +327,7 @@ def glArrayElement(ctx: Context, i: int) -> None:
     changes: dict[str, Any] = {}
     if arrays.normal.enabled:
         changes["normal"] = tuple(batch.normals[0])
-    if arrays.texcoord.enabled:
+    if arrays.texcoords[0].enabled:
         changes["texture_coords"] = tuple(batch.texcoords[0])
     element = np.array([i], dtype=np.intp)
     if arrays.secondary_color.readable:
@@ -384,7 +385,7 @@ def glInterleavedArrays(ctx: Context, format: int, stride: int, pointer: Any) ->
 
 
 def _array_query(which: str, field: str) -> Any:
-    return (lambda c: getattr(getattr(c.arrays, which), field)), "exact"
+    return (lambda c: getattr(c.arrays.pointer(which), field)), "exact"
 
 
 # Array state (GL 2.1 tables 6.6-6.9): enables, sizes, types, strides and buffer bindings.

@@ -1,8 +1,9 @@
 """glPushClientAttrib / glPopClientAttrib (GL 2.1 section 6.1.14): the client attribute stack.
 
 GL_CLIENT_PIXEL_STORE_BIT saves the pixel store modes and the pixel buffer bindings;
-GL_CLIENT_VERTEX_ARRAY_BIT every array (pointer, layout, enable, buffer binding, whatever else
-``ctx.arrays`` holds) and the GL_ARRAY_BUFFER / GL_ELEMENT_ARRAY_BUFFER bindings. Both commands
+GL_CLIENT_VERTEX_ARRAY_BIT every array (pointer, layout, enable, buffer binding) and the client
+active texture unit (all of ``ctx.arrays``), and the GL_ARRAY_BUFFER / GL_ELEMENT_ARRAY_BUFFER
+bindings. Both commands
 execute immediately instead of being compiled into a display list (GL 2.1 section 5.4).
 """
 
@@ -13,7 +14,7 @@ from typing import Any
 
 from fixedgl import constants as gl
 from fixedgl import convert
-from fixedgl.api.attrib import AttribGroup
+from fixedgl.api.attrib import AttribGroup, _set_attrs
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import GLFailure
@@ -58,15 +59,16 @@ def _restore_arrays(ctx: Context, saved: ClientArrays) -> None:
     ctx.arrays = saved
 
 
+def _restore_element_array(ctx: Context, saved: BufferObject | None) -> None:
+    ctx.buffer_bindings = ctx.buffer_bindings.with_binding(gl.GL_ELEMENT_ARRAY_BUFFER, saved)
+
+
 CLIENT_GROUPS: dict[int, AttribGroup] = {
     gl.GL_CLIENT_PIXEL_STORE_BIT: _group(
-        (lambda ctx: ctx.pixel_store, lambda ctx, saved: setattr(ctx, "pixel_store", saved)),
-        _bindings(gl.GL_PIXEL_PACK_BUFFER, gl.GL_PIXEL_UNPACK_BUFFER)),
+        _set_attrs("pixel_store"), _bindings(gl.GL_PIXEL_PACK_BUFFER, gl.GL_PIXEL_UNPACK_BUFFER)),
     gl.GL_CLIENT_VERTEX_ARRAY_BIT: _group(
         (lambda ctx: ctx.arrays.snapshot(), _restore_arrays),
-        (lambda ctx: ctx.buffer_bindings.element_array,
-         lambda ctx, saved: setattr(ctx, "buffer_bindings", ctx.buffer_bindings.with_binding(
-             gl.GL_ELEMENT_ARRAY_BUFFER, saved))),
+        (lambda ctx: ctx.buffer_bindings.element_array, _restore_element_array),
         _bindings(gl.GL_ARRAY_BUFFER)),
 }
 

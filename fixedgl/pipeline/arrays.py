@@ -18,6 +18,7 @@ import numpy as np
 from fixedgl import constants as gl
 from fixedgl import convert
 from fixedgl.pipeline.buffers import BufferObject
+from fixedgl.state import MAX_TEXTURE_UNITS
 
 ARRAY_DTYPES: dict[int, np.dtype] = {
     gl.GL_BYTE: np.dtype(np.int8), gl.GL_UNSIGNED_BYTE: np.dtype(np.uint8),
@@ -129,10 +130,16 @@ def byte_offset(call: str, pointer: Any) -> int | None:
     return None
 
 
+def _texcoord_arrays() -> tuple[ArrayPointer, ...]:
+    return (ArrayPointer(4, gl.GL_FLOAT),) * MAX_TEXTURE_UNITS
+
+
 @dataclass
 class ClientArrays:
-    """GL_CLIENT_VERTEX_ARRAY_BIT's arrays, each an immutable :class:`ArrayPointer` that calls
-    replace (:meth:`replace`). Initial values: GL 2.1 tables 6.6-6.8."""
+    """GL_CLIENT_VERTEX_ARRAY_BIT state: the arrays, each an immutable :class:`ArrayPointer` that
+    calls replace (:meth:`replace`), and the client active texture unit, which selects the
+    texture coordinate array "texcoord" names (glClientActiveTexture). Initial values: GL 2.1
+    tables 6.6-6.8."""
 
     vertex: ArrayPointer = field(default_factory=lambda: ArrayPointer(4, gl.GL_FLOAT))
     normal: ArrayPointer = field(default_factory=lambda: ArrayPointer(3, gl.GL_FLOAT, normalized=True))
@@ -141,31 +148,46 @@ class ClientArrays:
         default_factory=lambda: ArrayPointer(3, gl.GL_FLOAT, normalized=True))
     fog_coord: ArrayPointer = field(default_factory=lambda: ArrayPointer(1, gl.GL_FLOAT))
     index: ArrayPointer = field(default_factory=lambda: ArrayPointer(1, gl.GL_FLOAT))
-    texcoord: ArrayPointer = field(default_factory=lambda: ArrayPointer(4, gl.GL_FLOAT))
+    texcoords: tuple[ArrayPointer, ...] = field(default_factory=_texcoord_arrays)  # one per unit
     edge_flag: ArrayPointer = field(default_factory=lambda: ArrayPointer(1, gl.GL_UNSIGNED_BYTE))
+    client_active_texture: int = 0
+
+    def pointer(self, name: str) -> ArrayPointer:
+        """The array ``name`` (a field; "texcoord": the client active unit's)."""
+        if name == "texcoord":
+            return self.texcoords[self.client_active_texture]
+        return getattr(self, name)
 
     def by_capability(self) -> dict[int, ArrayPointer]:
-        return {cap: getattr(self, name) for cap, name in CAPABILITY_ARRAYS.items()}
+        return {cap: self.pointer(name) for cap, name in CAPABILITY_ARRAYS.items()}
 
     def replace(self, name: str, **changes: Any) -> None:
-        """Replace the array ``name`` by a copy with ``changes``."""
-        setattr(self, name, dataclasses.replace(getattr(self, name), **changes))
+        """Replace the array ``name`` (as :meth:`pointer` names it) by a copy with ``changes``."""
+        replaced = dataclasses.replace(self.pointer(name), **changes)
+        if name == "texcoord":
+            unit = self.client_active_texture
+            self.texcoords = (*self.texcoords[:unit], replaced, *self.texcoords[unit + 1:])
+        else:
+            setattr(self, name, replaced)
 
     def snapshot(self) -> ClientArrays:
-        """A copy to restore later (glPushClientAttrib). The pointers are immutable, so a shallow
-        copy; containers of them (per-unit lists, dicts) are copied one level down."""
-        copied = copy.copy(self)
-        for name, value in vars(self).items():
-            if isinstance(value, (list, dict)):
-                setattr(copied, name, copy.copy(value))
-        return copied
+        """A copy to restore later (glPushClientAttrib): every field is immutable."""
+        return copy.copy(self)
 
     def unbind(self, buffer: BufferObject) -> None:
         """Detach ``buffer`` (being deleted) from every array it sources; as in Mesa, the offset
         stays as the array's pointer."""
-        for name, pointer in vars(self).items():
-            if isinstance(pointer, ArrayPointer) and pointer.buffer is buffer:
-                setattr(self, name, dataclasses.replace(pointer, buffer=None, client_data=None))
+
+        def detached(pointer: ArrayPointer) -> ArrayPointer:
+            if pointer.buffer is not buffer:
+                return pointer
+            return dataclasses.replace(pointer, buffer=None, client_data=None)
+
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, ArrayPointer):
+                setattr(self, f.name, detached(value))
+        self.texcoords = tuple(detached(p) for p in self.texcoords)
 
 
 # glEnableClientState arrays and the ClientArrays field of each.
