@@ -127,3 +127,23 @@ def test_blending_uses_the_alpha_factors_for_alpha(ctx):
     gl.glColor4f(1.0, 0.0, 1.0, 1.0)
     gl.glRectf(0, 0, 1, 1)
     assert list(gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)) == [255, 0, 255, 128]
+
+
+def test_a_context_without_stencil_and_accumulation_buffers():
+    """As Mesa's OSMesa context made with 0 stencil and accumulation bits: the sizes read 0,
+    glAccum is GL_INVALID_OPERATION (after its GL_INVALID_ENUM check), glClear of the missing
+    buffers is no error, and the stencil reference reads back clamped to 0."""
+    import fixedgl
+
+    fixedgl.make_current(fixedgl.Context(8, 8, stencil=False, accum=False))
+    assert gl.glGetIntegerv(gl.GL_STENCIL_BITS) == 0
+    assert (gl.glGetIntegerv(gl.GL_ACCUM_RED_BITS), gl.glGetIntegerv(gl.GL_ACCUM_ALPHA_BITS)) == (0, 0)
+    with pytest.raises(GLError) as raised:
+        gl.glAccum(gl.GL_LOAD, 1.0)
+    assert raised.value.err == gl.GL_INVALID_OPERATION
+    with pytest.raises(GLError) as raised:
+        gl.glAccum(0x1234, 1.0)
+    assert raised.value.err == gl.GL_INVALID_ENUM
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT | gl.GL_ACCUM_BUFFER_BIT)
+    gl.glStencilFunc(gl.GL_LESS, 5, 0xFF)
+    assert gl.glGetIntegerv(gl.GL_STENCIL_REF) == 0

@@ -107,9 +107,9 @@ def glClear(ctx: Context, mask: int) -> None:
         framebuffer.clear_color(ctx.color_buffer.clear_color, ctx.color_buffer.color_mask, region)
     if bits & gl.GL_DEPTH_BUFFER_BIT and ctx.depth_buffer.mask:
         framebuffer.clear_depth(ctx.depth_buffer.clear, region)
-    if bits & gl.GL_STENCIL_BUFFER_BIT:
+    if bits & gl.GL_STENCIL_BUFFER_BIT and ctx.stencil_bits:
         framebuffer.clear_stencil(ctx.stencil.clear, ctx.stencil.write_mask, region)
-    if bits & gl.GL_ACCUM_BUFFER_BIT:
+    if bits & gl.GL_ACCUM_BUFFER_BIT and ctx.accum_bits:  # a missing buffer is no error
         framebuffer.clear_accum(ctx.accum.clear, region)
 
 

@@ -1,5 +1,5 @@
 """glStencilFunc, glStencilOp, glStencilMask, glClearStencil: the stencil state (GL 2.1 sections
-4.1.5 and 4.2.3) of the context's 8-bit stencil buffer.
+4.1.5 and 4.2.3) of the context's 8-bit stencil buffer (or of none: ``Context(stencil=False)``).
 
 The stencil test is state only for now (the rasterizer does not apply it yet); glClear clears the
 buffer (:func:`fixedgl.api.framebuffer.glClear`). Values are kept as Mesa keeps them: the
@@ -17,7 +17,6 @@ from fixedgl.api.framebuffer import DEPTH_FUNCS
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum
-from fixedgl.raster.state import STENCIL_BITS, STENCIL_MAX
 
 __all__ = ["glClearStencil", "glStencilFunc", "glStencilMask", "glStencilOp"]
 
@@ -59,12 +58,12 @@ def glClearStencil(ctx: Context, s: int) -> None:
 
 QUERIES = {
     gl.GL_STENCIL_FUNC: (lambda c: c.stencil.func, "exact"),
-    gl.GL_STENCIL_REF: (lambda c: min(max(c.stencil.ref, 0), STENCIL_MAX), "exact"),
+    gl.GL_STENCIL_REF: (lambda c: min(max(c.stencil.ref, 0), (1 << c.stencil_bits) - 1), "exact"),
     gl.GL_STENCIL_VALUE_MASK: (lambda c: c.stencil.value_mask, "unsigned"),
     gl.GL_STENCIL_FAIL: (lambda c: c.stencil.fail, "exact"),
     gl.GL_STENCIL_PASS_DEPTH_FAIL: (lambda c: c.stencil.depth_fail, "exact"),
     gl.GL_STENCIL_PASS_DEPTH_PASS: (lambda c: c.stencil.depth_pass, "exact"),
     gl.GL_STENCIL_WRITEMASK: (lambda c: c.stencil.write_mask, "unsigned"),
     gl.GL_STENCIL_CLEAR_VALUE: (lambda c: c.stencil.clear, "exact"),
-    gl.GL_STENCIL_BITS: (lambda c: STENCIL_BITS, "exact"),
+    gl.GL_STENCIL_BITS: (lambda c: c.stencil_bits, "exact"),
 }
