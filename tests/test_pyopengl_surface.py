@@ -424,3 +424,17 @@ def test_implemented_functions_are_truthy_and_absent_names_say_what_fixedgl_has(
     from fixedgl.GL import ARB  # a submodule, not an absent name
 
     assert ARB.__name__ == "fixedgl.GL.ARB"
+
+
+def test_generic_names_are_recorded_in_display_lists():
+    """They call core entry points, so a list being compiled records those calls (GL 2.1 5.4)."""
+    name = gl.glGenLists(1)
+    gl.glNewList(name, gl.GL_COMPILE)
+    gl.glColor(0.0, 1.0, 0.0)
+    gl.glTranslate(1.0, 2.0, 3.0)
+    gl.glEndList()
+    assert list(gl.glGetFloatv(gl.GL_CURRENT_COLOR)) == [1, 1, 1, 1]  # compiled, not executed
+    assert list(gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)[3]) == [0, 0, 0, 1]
+    gl.glCallList(name)
+    assert list(gl.glGetFloatv(gl.GL_CURRENT_COLOR)) == [0, 1, 0, 1]
+    assert list(gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)[3]) == [1, 2, 3, 1]
