@@ -665,9 +665,11 @@ def bezier_surface_lit(gl: GLModule) -> None:
     gl.glEnable(gl.GL_DEPTH_TEST)
     light_setup(gl, (0.0, 0.0, 2.0, 1.0))
     gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    # glEvalMesh2's strips wind clockwise around du x dv, the GL_AUTO_NORMAL normal.
+    gl.glFrontFace(gl.GL_CW)
     material(gl, (0.6, 0.6, 0.2, 1.0), 50.0, "GL_FRONT")
     material(gl, (0.2, 0.5, 0.8, 1.0), 30.0, "GL_BACK")
-    gl.glTranslatef(0.0, 0.0, -10.0)
+    gl.glTranslatef(0.5, 0.0, -7.0)
     gl.glRotatef(-60.0, 1.0, 0.0, 0.0)
     gl.glRotatef(30.0, 0.0, 0.0, 1.0)
     gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, np.array(BEZIER_PATCH, dtype=np.float32))
