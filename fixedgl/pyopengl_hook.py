@@ -43,7 +43,11 @@ MODULES = {
     "OpenGL.GL": "fixedgl.GL",
     "OpenGL.GLU": "fixedgl.GLU",
     "OpenGL.GLUT": "fixedgl.GLUT",
+    "OpenGL.GLU.projection": "fixedgl.GLU",  # PyOpenGL's GLU and GLUT submodules: fixedgl's
+    "OpenGL.GLU.quadrics": "fixedgl.GLU",    # modules have all their names
+    "OpenGL.GLUT.fonts": "fixedgl.GLUT",
     "OpenGL.GLUT.freeglut": "fixedgl.GLUT",
+    "OpenGL.GLUT.special": "fixedgl.GLUT",
     "OpenGL.error": "fixedgl.pyopengl.error",
     "OpenGL.constants": "fixedgl.pyopengl.constants",
     "OpenGL._bytes": "fixedgl.pyopengl._bytes",
@@ -57,6 +61,9 @@ NOT_PROVIDED = {
     "OpenGL.GL.shaders": "GLSL shaders are not part of fixedgl, which implements the fixed-function "
                          "pipeline (GL 1.0-1.5)",
     "OpenGL.GL.framebufferobjects": "framebuffer objects (GL 3.0) are not part of fixedgl",
+    "OpenGL.GLU.tess": "the GLU tessellator is not implemented",
+    "OpenGL.GLU.glunurbs": "GLU NURBS are not implemented",
+    "OpenGL.raw": "PyOpenGL's raw ctypes bindings have no stand-in; OpenGL.GL has every function",
 }
 COVERAGE = (f"fixedgl stands in for {', '.join(sorted(MODULES))} and OpenGL.GL.ARB.*, OpenGL.GL.EXT.*, "
             "OpenGL.GL.MESA.*, OpenGL.GL.SGIS.*, OpenGL.GL.VERSION.GL_1_0 .. GL_2_1")
@@ -163,7 +170,8 @@ class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
 
 
 _finder = _Finder()
-_saved_error_checking: list[bool] = []
+# One entry per install() not yet undone: fixedgl.ERROR_CHECKING as it was before the first.
+_installs: list[bool] = []
 
 
 def _drop_openGL_modules() -> None:  # noqa: N802
@@ -172,16 +180,24 @@ def _drop_openGL_modules() -> None:  # noqa: N802
 
 
 def install() -> None:
-    """From now on ``OpenGL`` imports load fixedgl (already imported PyOpenGL modules are dropped)."""
-    _drop_openGL_modules()
-    if _finder not in sys.meta_path:
-        _saved_error_checking.append(fixedgl.ERROR_CHECKING)
+    """From now on ``OpenGL`` imports load fixedgl (already imported PyOpenGL modules are dropped).
+
+    Installs nest: a tool that installs and uninstalls the hook while a program runs under it
+    (``fixedgl compare --calls``) leaves the program's hook in place.
+    """
+    if not _installs:
+        _drop_openGL_modules()
         sys.meta_path.insert(0, _finder)
+    _installs.append(fixedgl.ERROR_CHECKING)
 
 
 def uninstall() -> None:
-    """``OpenGL`` is PyOpenGL again; ``fixedgl.ERROR_CHECKING`` is as it was before :func:`install`."""
-    if _finder in sys.meta_path:
+    """Undo one :func:`install`; after the last, ``OpenGL`` is PyOpenGL again and
+    ``fixedgl.ERROR_CHECKING`` is as it was before the first."""
+    if not _installs:
+        return
+    checking = _installs.pop()
+    if not _installs:
         sys.meta_path.remove(_finder)
-        fixedgl.ERROR_CHECKING = _saved_error_checking.pop()
-    _drop_openGL_modules()
+        fixedgl.ERROR_CHECKING = checking
+        _drop_openGL_modules()

@@ -155,6 +155,7 @@ def test_flags_match_the_installed_pyopengl():
 def test_flag_environment_variables_are_read(hook, monkeypatch):
     monkeypatch.setenv("PYOPENGL_FULL_LOGGING", "true")
     monkeypatch.setenv("PYOPENGL_STORE_POINTERS", "0")
+    pyopengl_hook.uninstall()
     pyopengl_hook.install()  # a fresh OpenGL package reads the environment
     import OpenGL
 
@@ -170,6 +171,17 @@ def test_error_checking_set_directly_on_fixedgl_is_seen_by_openGL(hook):  # noqa
     assert OpenGL.ERROR_CHECKING is False
     fixedgl.ERROR_CHECKING = True
     assert OpenGL.ERROR_CHECKING is True
+
+
+def test_installs_nest(hook):
+    import OpenGL.GL
+
+    pyopengl_hook.install()  # a tool looking names up while a program runs under the hook
+    pyopengl_hook.uninstall()
+    import OpenGL
+
+    assert sys.modules["OpenGL.GL"] is OpenGL.GL and OpenGL.GL.__name__ == "OpenGL.GL"
+    assert hasattr(OpenGL.GL, "_fixedgl_target")  # still fixedgl's
 
 
 def test_uninstall_restores_error_checking():
@@ -196,6 +208,19 @@ def test_pyopengl_helper_modules(hook):
     assert callable(vbo.VBO) and callable(extensions.hasGLExtension)
 
 
+def test_glu_and_glut_submodules(hook):
+    namespace: dict = {}
+    exec("from OpenGL.GLUT.freeglut import glutLeaveMainLoop\n"
+         "from OpenGL.GLUT.fonts import GLUT_BITMAP_9_BY_15\n"
+         "from OpenGL.GLU.quadrics import gluNewQuadric", namespace)
+    import fixedgl.GLU
+    import fixedgl.GLUT
+
+    assert namespace["glutLeaveMainLoop"] is fixedgl.GLUT.glutLeaveMainLoop
+    assert namespace["GLUT_BITMAP_9_BY_15"] is fixedgl.GLUT.GLUT_BITMAP_9_BY_15
+    assert namespace["gluNewQuadric"] is fixedgl.GLU.gluNewQuadric
+
+
 def test_extension_modules_import_in_every_style(hook):
     namespace: dict = {}
     exec("from OpenGL.GL.ARB.multitexture import *\n"
@@ -215,6 +240,8 @@ def test_extension_modules_import_in_every_style(hook):
     ("OpenGL.GL.NV.fence", "fixedgl does not provide OpenGL.GL.NV;"),  # the vendor package already
     ("OpenGL.GL.VERSION.GL_3_0", "fixedgl does not provide OpenGL.GL.VERSION.GL_3_0"),
     ("OpenGL.platform", "fixedgl does not provide OpenGL.platform"),
+    ("OpenGL.GLU.tess", "the GLU tessellator is not implemented"),
+    ("OpenGL.raw.GL.VERSION.GL_1_1", "raw ctypes bindings have no stand-in"),
 ])
 def test_absent_modules_fail_at_import_naming_them(hook, module, why):
     with pytest.raises(ImportError, match=why) as raised:
