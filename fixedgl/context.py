@@ -106,17 +106,21 @@ class Context:
 
     Its window has an RGBA8 color buffer and a 24-bit depth buffer; ``stencil`` and ``accum``
     choose whether it also has an 8-bit stencil buffer and a 16-bit accumulation buffer (by
-    default it has both, as the OSMesa context fixedgl is compared with).
+    default it has both, as the OSMesa context fixedgl is compared with). ``double_buffered``
+    makes GL_DOUBLEBUFFER true and GL_BACK the initial draw and read buffer (GL 2.1 table 6.21);
+    fixedgl draws front and back into its one color buffer.
     """
 
     def __init__(self, width: int = 640, height: int = 480, *, stencil: bool = True,
-                 accum: bool = True) -> None:
+                 accum: bool = True, double_buffered: bool = False) -> None:
         # The two parts of :attr:`version`; set first, the setters below bump them.
         self.lighting_version = 0
         self.attribute_version = 0
         self.width, self.height = width, height
         self.stencil_bits = STENCIL_BITS if stencil else 0
         self.accum_bits = ACCUM_BITS if accum else 0
+        self.double_buffered = double_buffered
+        window_buffer = gl.GL_BACK if double_buffered else gl.GL_FRONT
         self._lighting = LightingState()
         self._current = CurrentState()
         # Texture units (GL 1.3): the active unit glActiveTexture selects, set before the enables.
@@ -150,7 +154,7 @@ class Context:
         self.queries = QueryObjects()
         self.client_attrib_stack: list[list[tuple[int, object]]] = []
         # Rasterizer state (fixedgl.raster.state) and texture objects.
-        self.color_buffer = ColorBufferState()
+        self.color_buffer = ColorBufferState(draw_buffer=window_buffer)
         self.depth_buffer = DepthBufferState()
         self.scissor = ScissorState(box=(0, 0, width, height))
         self.point = PointState()
@@ -163,7 +167,7 @@ class Context:
         self.accum = AccumState()
         self.multisample = MultisampleState()
         self.polygon_stipple = PolygonStippleState()
-        self.read_buffer: int = gl.GL_FRONT
+        self.read_buffer: int = window_buffer
         # Per texture unit: bindings, environment, coordinate generation (replaced as a whole).
         self.texture_units: tuple[TextureUnitState, ...] = (TextureUnitState(),) * MAX_TEXTURE_UNITS
         self.pixel_store = PixelStoreState()

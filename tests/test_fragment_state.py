@@ -147,3 +147,30 @@ def test_a_context_without_stencil_and_accumulation_buffers():
     gl.glClear(gl.GL_STENCIL_BUFFER_BIT | gl.GL_ACCUM_BUFFER_BIT)
     gl.glStencilFunc(gl.GL_LESS, 5, 0xFF)
     assert gl.glGetIntegerv(gl.GL_STENCIL_REF) == 0
+
+
+def test_a_double_buffered_context_draws_and_reads_the_back_buffer():
+    """GL 2.1 table 6.21: the initial draw and read buffers are GL_BACK in a double-buffered
+    context; GL_FRONT stays selectable, and the draw buffer is saved by GL_COLOR_BUFFER_BIT."""
+    import fixedgl
+
+    fixedgl.make_current(fixedgl.Context(8, 8, double_buffered=True))
+    assert gl.glGetBooleanv(gl.GL_DOUBLEBUFFER)
+    assert gl.glGetIntegerv(gl.GL_DRAW_BUFFER) == gl.GL_BACK
+    assert gl.glGetIntegerv(gl.GL_READ_BUFFER) == gl.GL_BACK
+    gl.glPushAttrib(gl.GL_COLOR_BUFFER_BIT)
+    gl.glDrawBuffer(gl.GL_FRONT)
+    assert gl.glGetIntegerv(gl.GL_DRAW_BUFFER) == gl.GL_FRONT
+    gl.glPopAttrib()
+    assert gl.glGetIntegerv(gl.GL_DRAW_BUFFER) == gl.GL_BACK
+
+
+def test_draw_buffer_none_writes_no_color(ctx):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(0, 1, 0, 1, -1, 1)
+    gl.glDrawBuffer(gl.GL_NONE)
+    gl.glClearColor(1.0, 1.0, 1.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glRectf(0, 0, 1, 1)
+    assert list(gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)) == [0, 0, 0, 0]

@@ -153,7 +153,7 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     **{bits: ((lambda c: COLOR_BITS), "exact")
        for bits in (gl.GL_RED_BITS, gl.GL_GREEN_BITS, gl.GL_BLUE_BITS, gl.GL_ALPHA_BITS)},
     gl.GL_DEPTH_BITS: (lambda c: DEPTH_BITS, "exact"),
-    gl.GL_DOUBLEBUFFER: (lambda c: False, "exact"),
+    gl.GL_DOUBLEBUFFER: (lambda c: c.double_buffered, "exact"),
     gl.GL_RGBA_MODE: (lambda c: True, "exact"),
     gl.GL_INDEX_MODE: (lambda c: False, "exact"),
     gl.GL_STEREO: (lambda c: False, "exact"),

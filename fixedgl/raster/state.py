@@ -47,7 +47,7 @@ class ColorBufferState:
     blend_equation_alpha: int = gl.GL_FUNC_ADD
     blend_color: Vec4 = (0.0, 0.0, 0.0, 0.0)
     logic_op: int = gl.GL_COPY
-    draw_buffer: int = gl.GL_FRONT  # the context is single-buffered
+    draw_buffer: int = gl.GL_FRONT  # GL_BACK in a double-buffered context
     # Color index state, kept and queried as Mesa's RGBA contexts do: the write mask as a GLint
     # (all ones: -1), the clear index truncated to an integer.
     index_mask: int = -1
