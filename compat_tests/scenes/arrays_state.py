@@ -731,3 +731,64 @@ add_scene("arrays-get-pointer-feedback-select", after(
     lambda gl: (gl.glFeedbackBuffer(8, gl.GL_2D), gl.glSelectBuffer(8)),
     lambda gl: [int(gl.glGetPointerv(getattr(gl, p))) != 0
                 for p in ("GL_FEEDBACK_BUFFER_POINTER", "GL_SELECTION_BUFFER_POINTER")]))
+
+
+def _query_in_list(gl: GLModule) -> Any:
+    """glBeginQuery / glEndQuery in a display list (compiled, or executed at once?)."""
+    name = int(gl.glGenQueries(1)[0])
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glBeginQuery(gl.GL_SAMPLES_PASSED, name)
+    compiling = query_state(gl)
+    gl.glEndQuery(gl.GL_SAMPLES_PASSED)
+    gl.glEndList()
+    compiled = {"state": query_state(gl), "is_query": gl.glIsQuery(name), "errors": errors(gl)}
+    gl.glNewList(2, gl.GL_COMPILE)
+    gl.glBeginQuery(gl.GL_SAMPLES_PASSED, name)
+    gl.glEndList()
+    gl.glCallList(2)
+    called = {"state": query_state(gl), "is_query": gl.glIsQuery(name), "errors": errors(gl)}
+    return {"compiling": compiling, "compiled": compiled, "called": called}
+
+
+def _buffers_in_list(gl: GLModule) -> Any:
+    """Buffer commands inside glNewList execute at once."""
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 6)
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, 8, _floats(2), gl.GL_STATIC_DRAW)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, 0)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEndList()
+    compiled = {"arrays": array_state(gl), "size": buffer_parameters(gl)["GL_BUFFER_SIZE"]}
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glCallList(1)
+    return {"compiled": compiled, "called": array_state(gl), "errors": errors(gl)}
+
+
+def _array_element_in_list(gl: GLModule) -> Any:
+    """glArrayElement in a display list reads the arrays when the list is compiled."""
+    _window_projection(gl)
+    gl.glShadeModel(gl.GL_FLAT)
+    positions = QUADS.copy()
+    colors = QUAD_COLORS.copy()
+    gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
+    gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 0, colors)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_QUADS)
+    for i in range(4, 8):
+        gl.glArrayElement(i)
+    gl.glEnd()
+    gl.glEndList()
+    compiled = current_attributes(gl)
+    colors[:] = 255
+    positions[:, 0] = positions[:, 0] - 4
+    gl.glCallList(1)
+    return {"pixels": _pixels(gl), "compiled": compiled, "called": current_attributes(gl),
+            "errors": errors(gl)}
+
+
+add_scene("queries-in-display-list", _query_in_list)
+add_scene("buffers-in-display-list", _buffers_in_list)
+add_scene("arrays-pixels-array-element-in-list", _array_element_in_list, width=SIZE, height=SIZE)

@@ -318,30 +318,57 @@ def glMultiDrawElements(ctx: Context, mode: int, count: Any, type: int, indices:
         _draw(ctx, mode, values)
 
 
-@entry_point(inside_begin=True, listable=False)
-def glArrayElement(ctx: Context, i: int) -> None:
-    """Inside glBegin/glEnd: one vertex from element ``i`` of the enabled arrays."""
-    i = convert.integer("glArrayElement", i)
-    batch = array_batch(ctx, ctx.begin_mode or gl.GL_POINTS, np.array([i]))
+Element = tuple[dict[str, Any], tuple[float, ...] | None, tuple[float, ...] | None]
+
+
+def _element(ctx: Context, i: int) -> Element:
+    """Element ``i`` of the enabled arrays: the current attributes it sets, its color (which goes
+    through glColor's path, for GL_COLOR_MATERIAL), and its position (None: no vertex array)."""
     arrays = ctx.arrays
-    changes: dict[str, Any] = {}
-    if arrays.normal.enabled:
-        changes["normal"] = tuple(batch.normals[0])
-    if arrays.texcoords[0].enabled:
-        changes["texture_coords"] = tuple(batch.texcoords[0])
+    batch = array_batch(ctx, ctx.begin_mode or gl.GL_POINTS, np.array([i]))
     element = np.array([i], dtype=np.intp)
+    changes: dict[str, Any] = {}
+    if arrays.normal.readable:
+        changes["normal"] = tuple(batch.normals[0])
+    if arrays.texcoords[0].readable:
+        changes["texture_coords"] = tuple(batch.texcoords[0])
     if arrays.secondary_color.readable:
-        changes["secondary_color"] = (*arrays.secondary_color.read(element)[0], 1.0)
+        changes["secondary_color"] = (*arrays.secondary_color.read(element)[0, :3], 1.0)
     if arrays.fog_coord.readable:
         changes["fog_coord"] = float(arrays.fog_coord.read(element)[0, 0])
     if arrays.index.readable:
         changes["index"] = float(arrays.index.read(element)[0, 0])
+    if arrays.edge_flag.readable:
+        changes["edge_flag"] = bool(batch.edge_flags[0])
+    color = tuple(batch.colors[0]) if arrays.color.readable else None
+    position = tuple(batch.positions[0]) if arrays.vertex.readable else None
+    return changes, color, position
+
+
+@entry_point(inside_begin=True)
+def replay_element(ctx: Context, changes: dict[str, Any], color: tuple[float, ...] | None,
+                   position: tuple[float, ...] | None) -> None:
+    """An array element as a display list captured it at compile time."""
     if changes:
         ctx.current = ctx.current._replace(**changes)
-    if arrays.color.enabled:
-        ctx.set_current_color(tuple(batch.colors[0]))  # type: ignore[arg-type]
-    if arrays.vertex.enabled and ctx.immediate is not None:
-        ctx.immediate.add_vertex(tuple(batch.positions[0]), ctx.current)  # type: ignore[arg-type]
+    if color is not None:
+        ctx.set_current_color(color)  # type: ignore[arg-type]
+    if position is not None and ctx.immediate is not None:
+        ctx.immediate.add_vertex(position, ctx.current)  # type: ignore[arg-type]
+
+
+@entry_point(inside_begin=True, listable=False)
+def glArrayElement(ctx: Context, i: int) -> None:
+    """One vertex from element ``i`` of the enabled arrays (inside glBegin/glEnd; outside, only
+    the current attributes change). A display list keeps the values the arrays hold when it is
+    compiled."""
+    element = _element(ctx, convert.integer("glArrayElement", i))
+    compiling = ctx.lists.compiling
+    if compiling is not None:
+        compiling.commands.append((replay_element, element))
+        if compiling.mode == gl.GL_COMPILE:
+            return
+    replay_element.impl(ctx, *element)
 
 
 # glInterleavedArrays formats: (texcoord size, color size and type, normal, vertex size).

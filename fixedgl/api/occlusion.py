@@ -1,6 +1,7 @@
 """Occlusion queries (GL 1.5): glGenQueries, glBeginQuery / glEndQuery, glGetQuery*.
 
-A GL_SAMPLES_PASSED query counts the fragments that pass the depth test between its glBeginQuery
+glBeginQuery and glEndQuery are compiled into display lists (as in Mesa), the others execute
+at once. A GL_SAMPLES_PASSED query counts the fragments that pass the depth test between its glBeginQuery
 and glEndQuery (:mod:`fixedgl.pipeline.queries`; the rasterizer does the counting). Errors are
 Mesa 22.3's.
 """
@@ -49,7 +50,7 @@ def glIsQuery(ctx: Context, id: int) -> int:
     return gl.GL_TRUE if convert.integer("glIsQuery", id) in ctx.queries.objects else gl.GL_FALSE
 
 
-@entry_point(listable=False)
+@entry_point()
 def glBeginQuery(ctx: Context, target: int, id: int) -> None:
     _target("glBeginQuery", target)
     name = convert.integer("glBeginQuery", id)
@@ -64,7 +65,7 @@ def glBeginQuery(ctx: Context, target: int, id: int) -> None:
     ctx.queries.active = query
 
 
-@entry_point(listable=False)
+@entry_point()
 def glEndQuery(ctx: Context, target: int) -> None:
     _target("glEndQuery", target)
     if ctx.queries.active is None:
