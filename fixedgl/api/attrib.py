@@ -161,7 +161,7 @@ GROUPS: dict[int, AttribGroup] = {
     gl.GL_ACCUM_BUFFER_BIT: AttribGroup(*_set_attrs("accum")),
     gl.GL_MULTISAMPLE_BIT: _with_enables(MULTISAMPLE_CAPABILITIES, *_set_attrs("multisample")),
     gl.GL_POLYGON_STIPPLE_BIT: AttribGroup(*_set_attrs("polygon_stipple")),  # the enable is not in it
-    gl.GL_PIXEL_MODE_BIT: AttribGroup(*_set_attrs("read_buffer", "pixel_transfer", "pixel_maps")),
+    gl.GL_PIXEL_MODE_BIT: AttribGroup(*_set_attrs("read_buffer", "pixel_transfer")),
 }
 
 
