@@ -569,7 +569,8 @@ def test_recorded_blocks_draw_and_leave_what_the_commands_do(color_material, ins
     kinds, replayed = _list_result(False, color_material, inside)
     kinds_recorded, results = _list_result(True, color_material, inside)
     assert "RecordedPrimitive" not in kinds
-    assert kinds_recorded.count("RecordedPrimitive") == 3  # the block with glMaterial stays commands
+    # The triangles and the quads draw as one run; the block with glMaterial stays commands.
+    assert kinds_recorded.count("RecordedRun") == 1 and kinds_recorded.count("RecordedPrimitive") == 1
     for a, b in zip(replayed, results):
         assert a[0] > 0 and a[0] == b[0] and a[2:] == b[2:]
         assert np.array_equal(a[1].view(np.uint32), b[1].view(np.uint32))
@@ -598,3 +599,72 @@ def test_recorded_blocks_are_reused():
     hits = reuse.REUSE_STATS.hits
     gl.glCallList(1)
     assert reuse.REUSE_STATS.hits == hits + 1
+
+
+# --- consecutive recorded primitives drawn as one batch ----------------------------------------
+
+def _strips_list(name: int) -> None:
+    """A sphere of quad strips and triangle fans (GLU's), a few polygons and quads crossing the
+    view volume, all consecutive in one list."""
+    import fixedgl.GLU as glu
+
+    gl.glNewList(name, gl.GL_COMPILE)
+    quadric = glu.gluNewQuadric()
+    glu.gluSphere(quadric, 1.2, 12, 9)
+    for k, mode in enumerate((gl.GL_QUADS, gl.GL_POLYGON, gl.GL_TRIANGLE_STRIP)):
+        gl.glBegin(mode)
+        gl.glColor3f(0.2 * k, 0.5, 1.0 - 0.3 * k)
+        for x, y in ((1.5, 1.5), (2.6, 1.4), (2.5, 2.5), (1.4, 2.6)):  # partly outside the view
+            gl.glVertex3f(x - 0.3 * k, y - 0.2 * k, 0.5)
+        gl.glEnd()
+    gl.glEndList()
+
+
+def _list_frames(merge: bool, polygon_mode: int, shade_model: int) -> tuple[np.ndarray, list, int]:
+    ctx = fixedgl.Context(48, 48)
+    fixedgl.make_current(ctx)
+    recorded.MERGE_PRIMITIVES = merge
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(-2, 2, -2, 2, -10, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    gl.glShadeModel(shade_model)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, polygon_mode)
+    _strips_list(1)
+    batches = [type(command).__name__ for command, _ in ctx.lists.lists[1].commands]
+    gl.glRotatef(30, 1, 1, 0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glCallList(1)
+    gl.glCallList(1)  # drawn again: reused colors must draw the same
+    frame = fixedgl.image(ctx)
+    gl.glFeedbackBuffer(200000, gl.GL_3D_COLOR)
+    gl.glRenderMode(gl.GL_FEEDBACK)
+    gl.glCallList(1)
+    count = len(gl.glRenderMode(gl.GL_RENDER))
+    stream = ctx.feedback.buffer[:len(ctx.feedback.values)].copy()
+    fixedgl.make_current(None)
+    return frame, [batches, tuple(ctx.current)], (count, stream)
+
+
+@pytest.mark.parametrize("polygon_mode", [gl.GL_FILL, gl.GL_LINE])
+@pytest.mark.parametrize("shade_model", [gl.GL_SMOOTH, gl.GL_FLAT])
+def test_consecutive_blocks_draw_as_one_batch_with_the_same_result(polygon_mode, shade_model):
+    was = recorded.MERGE_PRIMITIVES
+    try:
+        alone, (alone_kinds, alone_current), alone_feedback = _list_frames(False, polygon_mode, shade_model)
+        merged, (merged_kinds, merged_current), merged_feedback = _list_frames(True, polygon_mode,
+                                                                               shade_model)
+    finally:
+        recorded.MERGE_PRIMITIVES = was
+    assert alone_kinds.count("RecordedPrimitive") > 10 and "RecordedRun" not in alone_kinds
+    # The sphere (its normal changes between the caps and the strips included) and the polygons:
+    # one batch, after the list's first glNormal.
+    assert merged_kinds == ["EntryPoint", "RecordedRun"]
+    assert (alone != 0).any() and np.array_equal(alone, merged)
+    assert alone_current == merged_current
+    assert alone_feedback[0] > 0 and alone_feedback[0] == merged_feedback[0]
+    assert np.array_equal(alone_feedback[1].view(np.uint32), merged_feedback[1].view(np.uint32))

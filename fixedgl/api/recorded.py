@@ -11,6 +11,10 @@ same vertices as one batch and leaves the state as the commands would:
 * afterwards the current color, normal, texture coordinates and edge flag are the last ones the
   block gave, and GL_COLOR_MATERIAL copies the current color into the material, as glEnd does.
 
+Consecutive blocks of polygon primitives with no other command between them draw as one batch
+(a :class:`RecordedRun`; ``VertexBatch.runs`` keeps each primitive's mode and vertices), as
+Mesa's vbo_save merges them: a sphere of 96 strips is one batch, not 96.
+
 The batches are immutable (``VertexBatch.static``), so their lit colors are reused while the
 state is unchanged (:mod:`fixedgl.pipeline.reuse`). Blocks with anything else inside
 (glMaterial, glCallList, a command GL forbids there), with an argument the commands reject, or
@@ -22,6 +26,7 @@ keeps every block as commands.
 from __future__ import annotations
 
 import pickle
+from dataclasses import fields
 from typing import Any
 
 import numpy as np
@@ -30,17 +35,23 @@ from fixedgl import constants as gl
 from fixedgl.api.current import COLOR_FUNCTIONS, NORMAL_FUNCTIONS, TEXCOORD_FUNCTIONS
 from fixedgl.api.immediate import VERTEX_FUNCTIONS, glBegin, glEdgeFlag, glEdgeFlagv, glEnd, primitive_mode
 from fixedgl.context import Context
+from fixedgl.pipeline.assembly import POLYGON_MODES
 from fixedgl.pipeline.batch import ImmediateBatch, VertexBatch
 from fixedgl.pipeline.output import draw_batch
 from fixedgl.state import CurrentState
 
 RECORD_PRIMITIVES = True
-PER_VERTEX = frozenset([*VERTEX_FUNCTIONS.values(), *COLOR_FUNCTIONS.values(), *NORMAL_FUNCTIONS.values(),
-                        *TEXCOORD_FUNCTIONS.values(), glEdgeFlag, glEdgeFlagv])
+MERGE_PRIMITIVES = True  # False: each recorded block is its own batch
+CURRENT_ATTRIBUTE_COMMANDS = frozenset([*COLOR_FUNCTIONS.values(), *NORMAL_FUNCTIONS.values(),
+                                        *TEXCOORD_FUNCTIONS.values(), glEdgeFlag, glEdgeFlagv])
+PER_VERTEX = frozenset([*VERTEX_FUNCTIONS.values(), *CURRENT_ATTRIBUTE_COMMANDS])
 # (CurrentState field, width, dtype) of the attributes a vertex records.
 ATTRIBUTES = (("color", 4, np.float64), ("normal", 3, np.float64), ("texture_coords", 4, np.float64),
               ("edge_flag", None, bool))
 MAX_VARIANTS = 8  # batches kept per block for different values current at the call
+# The per-vertex arrays of a VertexBatch (those a merged batch concatenates).
+VERTEX_ARRAYS = tuple(f.name for f in fields(VertexBatch)
+                      if f.name not in ("mode", "material_runs", "runs", "static", "source"))
 
 Command = tuple[Any, tuple[Any, ...]]
 
@@ -77,7 +88,62 @@ def record_primitives(commands: list[Command]) -> list[Command]:
                     continue
         result.append(commands[i])
         i += 1
+    return _merged(result) if MERGE_PRIMITIVES else result
+
+
+def _merged(commands: list[Command]) -> list[Command]:
+    """``commands`` with each run of recorded polygon primitives, and the current-attribute
+    commands between them (glNormal before a cap, glColor between strips), made one command."""
+    result: list[Command] = []
+    scratch: Context | None = None
+    run: list[RecordedPrimitive | CurrentChange] = []
+
+    def close_run() -> None:
+        trailing = []
+        while run and isinstance(run[-1], CurrentChange):
+            trailing.insert(0, run.pop())
+        if sum(isinstance(item, RecordedPrimitive) for item in run) > 1:
+            result.append((RecordedRun(run), ()))
+        else:
+            result.extend(item.command for item in run)
+        result.extend(item.command for item in trailing)
+        run.clear()
+
+    for command in commands:
+        recorded = command[0]
+        if isinstance(recorded, RecordedPrimitive) and recorded.mode in POLYGON_MODES:
+            run.append(recorded)
+            continue
+        if recorded in CURRENT_ATTRIBUTE_COMMANDS and run:
+            scratch = scratch or Context(1, 1)
+            change = CurrentChange.record(scratch, command)
+            if change is not None:
+                run.append(change)
+                continue
+        close_run()
+        result.append(command)
+    close_run()
     return result
+
+
+class CurrentChange:
+    """A glColor / glNormal / glTexCoord / glEdgeFlag outside glBegin/glEnd, inside a run."""
+
+    def __init__(self, command: Command, final: dict[str, Any]) -> None:
+        self.command = command
+        self.final = final
+
+    @staticmethod
+    def record(scratch: Context, command: Command) -> CurrentChange | None:
+        """The attribute the command sets, or None if it rejects its arguments."""
+        scratch.current = UNSET
+        try:
+            command[0].impl(scratch, *command[1])
+        except Exception:  # noqa: BLE001 - it fails on each call, as a command
+            return None
+        final = {name: getattr(scratch.current, name) for name, _, _ in ATTRIBUTES
+                 if not isinstance(getattr(scratch.current, name), _Unset)}
+        return CurrentChange(command, final)
 
 
 class RecordedPrimitive:
@@ -96,6 +162,11 @@ class RecordedPrimitive:
 
     def __repr__(self) -> str:
         return f"<recorded primitive: mode {self.mode}, {len(self.positions)} vertices>"
+
+    @property
+    def command(self) -> Command:
+        """This block as the command of a display list."""
+        return (self, ())
 
     @staticmethod
     def record(scratch: Context, commands: list[Command]) -> RecordedPrimitive | None:
@@ -159,9 +230,64 @@ class RecordedPrimitive:
                 command.execute(ctx, command_args)
             return
         batch = self.batch(ctx.current)
-        if self.final:
-            ctx.current = ctx.current._replace(**self.final)
-        if ctx.enabled[gl.GL_COLOR_MATERIAL]:
-            ctx.apply_color_material()  # as glEnd does: the tracked terms take the last color
+        _finish(ctx, self.final)
         draw_batch(ctx, batch)
         ctx.errors.raise_pending(glEnd)  # as glEnd reports errors (none are raised inside here)
+
+
+def _finish(ctx: Context, final: dict[str, Any]) -> None:
+    """Leave the state as the blocks' glEnd would: their last attributes current, and color
+    material copying the current color."""
+    if final:
+        ctx.current = ctx.current._replace(**final)
+    if ctx.enabled[gl.GL_COLOR_MATERIAL]:
+        ctx.apply_color_material()  # the tracked terms take the last color
+
+
+class RecordedRun:
+    """Recorded polygon primitives of a display list (and the current-attribute changes between
+    them), drawn as one batch."""
+
+    def __init__(self, items: list[RecordedPrimitive | CurrentChange]) -> None:
+        self.items = list(items)
+        self.final: dict[str, Any] = {}
+        for item in items:
+            self.final.update(item.final)
+        self.last: tuple[tuple[VertexBatch, ...], VertexBatch] | None = None
+
+    def __repr__(self) -> str:
+        count = sum(isinstance(item, RecordedPrimitive) for item in self.items)
+        return f"<recorded run: {count} primitives>"
+
+    def batch(self, current: CurrentState) -> VertexBatch:
+        """The primitives' vertices as one batch: each takes, for what it does not set itself, the
+        attributes the items before it leave current."""
+        parts = []
+        for item in self.items:
+            if isinstance(item, RecordedPrimitive):
+                parts.append(item.batch(current))
+            if item.final:
+                current = current._replace(**item.final)
+        parts_key = tuple(parts)
+        if self.last is not None and all(a is b for a, b in zip(parts_key, self.last[0])):
+            return self.last[1]  # the same batches: the same merged one
+        firsts = np.cumsum([0, *(len(part) for part in parts[:-1])])
+        per_vertex = {name: np.concatenate([getattr(part, name) for part in parts])
+                      for name in VERTEX_ARRAYS if getattr(parts[0], name, None) is not None}
+        merged = VertexBatch(
+            mode=parts[0].mode, **per_vertex,
+            runs=tuple((part.mode, int(first), len(part)) for part, first in zip(parts, firsts)),
+        ).freeze()
+        self.last = (parts_key, merged)
+        return merged
+
+    def execute(self, ctx: Context, args: tuple[Any, ...]) -> None:
+        if ctx.begin_mode is not None:  # a primitive is open: each item as its commands would
+            for item in self.items:
+                command, command_args = item.command
+                command.execute(ctx, command_args)
+            return
+        batch = self.batch(ctx.current)
+        _finish(ctx, self.final)
+        draw_batch(ctx, batch)
+        ctx.errors.raise_pending(glEnd)

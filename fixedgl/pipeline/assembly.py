@@ -117,3 +117,14 @@ def triangles(mode: int, count: int, raster_order: bool = False) -> Triangles:
             edges[-1, 1] = True
         return _triangles([corners], [edges], per_polygon=0)
     raise ValueError(f"not a polygon mode: {mode!r}")
+
+
+def concatenate(parts: list[tuple[int, Triangles]]) -> Triangles:
+    """The triangles of consecutive primitives drawn as one batch; each part's corners are offset
+    by its primitive's first vertex."""
+    if len(parts) == 1 and parts[0][0] == 0:
+        return parts[0][1]
+    return Triangles(np.concatenate([t.corners + first for first, t in parts]),
+                     np.concatenate([t.edges for _, t in parts]),
+                     np.concatenate([t.starts for _, t in parts]),
+                     np.concatenate([t.provoking + first for first, t in parts]))

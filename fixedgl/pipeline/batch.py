@@ -17,6 +17,9 @@ class VertexBatch:
     ``material_runs`` lists (first vertex, front, back) where glMaterial changed the material
     between vertices; empty means every vertex uses the context's material.
 
+    ``runs`` lists (mode, first vertex, vertex count) when the batch holds several consecutive
+    polygon primitives of a display list drawn as one (empty: one primitive of ``mode``).
+
     ``static``: the batch is immutable geometry (recorded in a display list), so its lit colors
     can be reused while the state they depend on is unchanged (:mod:`fixedgl.pipeline.reuse`);
     ``source``: for a draw from client arrays, what :mod:`fixedgl.pipeline.reuse` needs to check
@@ -30,6 +33,7 @@ class VertexBatch:
     texcoords: np.ndarray  # (N, 4)
     edge_flags: np.ndarray  # (N,) bool
     material_runs: list[tuple[int, MaterialState, MaterialState]] = field(default_factory=list)
+    runs: tuple[tuple[int, int, int], ...] = ()
     static: bool = False
     source: Any = None
 

@@ -84,9 +84,14 @@ def draw_batch(ctx: Context, batch: VertexBatch) -> None:
         # Mesa (llvmpipe) splits quads along v1-v3 when a draw goes through its draw pipeline
         # (feedback, unfilled polygons, or any vertex outside the view volume) and along v0-v2
         # when it rasterizes a draw directly; colors are not planar over a quad, so it shows.
+        # Each primitive of a batch of several (``batch.runs``) decides on its own vertices, as
+        # it would drawn alone.
         filled = ctx.polygon.front_mode == gl.GL_FILL and ctx.polygon.back_mode == gl.GL_FILL
-        raster_order = ctx.render_mode == gl.GL_RENDER and filled and not verts.outcodes.any()
-        found = assembly.triangles(mode, count, raster_order=raster_order)
+        direct = ctx.render_mode == gl.GL_RENDER and filled
+        found = assembly.concatenate([
+            (first, assembly.triangles(run_mode, run_count, raster_order=direct and not verts.outcodes[
+                first:first + run_count].any()))
+            for run_mode, first, run_count in batch.runs or ((mode, 0, count),)])
         _triangles(ctx, verts, found, batch.edge_flags, planes)
 
 
