@@ -24,3 +24,4 @@ from fixedgl.glu.quadrics import (
     gluQuadricTexture, gluSphere,
 )
 from fixedgl.glu.strings import gluCheckExtension, gluErrorString, gluGetString
+from fixedgl.pyopengl.glu_names import *  # noqa: F403  (PyOpenGL's error classes and types)

@@ -22,6 +22,7 @@ from fixedgl.glut.loop import *  # noqa: F403
 from fixedgl.glut.shapes import *  # noqa: F403
 from fixedgl.glut.teapot import *  # noqa: F403
 from fixedgl.glut.window import *  # noqa: F403
+from fixedgl.pyopengl.glut_names import *  # noqa: F403  (PyOpenGL's ctypes types and GL type enums)
 
 HAVE_FREEGLUT = True           # PyOpenGL's flags: the freeglut extensions are there,
 GLUT_GUARD_CALLBACKS = False   # and callbacks are not wrapped (PyOpenGL's Linux default)

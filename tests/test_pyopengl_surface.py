@@ -52,13 +52,22 @@ def calls(monkeypatch):
 
 # --- names PyOpenGL's OpenGL.GL has -----------------------------------------------------------
 
-def _pyopengl_gl_names() -> set[str]:
-    """Every public name of the installed PyOpenGL's OpenGL.GL (on OSMesa, in its own process)."""
-    code = ("import json, OpenGL.GL as G\n"
+def _pyopengl_gl_names(module: str = "OpenGL.GL") -> set[str]:
+    """Every public name of the installed PyOpenGL's ``module`` (on OSMesa, in its own process)."""
+    code = (f"import json, {module} as G\n"
             "print(json.dumps(sorted(n for n in dir(G) if not n.startswith('_'))))")
     env = {**os.environ, "PYOPENGL_PLATFORM": "osmesa"}
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
     return set(json.loads(done.stdout))
+
+
+@pytest.mark.parametrize("library, extras", [("GLU", "glu_names"), ("GLUT", "glut_names")])
+def test_glu_and_glut_carry_pyopengls_extra_names(library, extras):
+    """PyOpenGL's GLU has its error classes and GLU's ctypes types, its GLUT the GL types and enums."""
+    module = importlib.import_module(f"fixedgl.pyopengl.{extras}")
+    library_module = importlib.import_module(f"fixedgl.{library}")
+    assert set(module.__all__) - _pyopengl_gl_names(f"OpenGL.{library}") == set()
+    assert all(getattr(library_module, name) is getattr(module, name) for name in module.__all__)
 
 
 def test_pyopengl_names_are_pyopengls_own():
