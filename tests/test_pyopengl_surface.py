@@ -209,6 +209,16 @@ def test_typed_tex_image_takes_size_and_type_from_the_array(calls):
     assert line[:7] == (gl.GL_TEXTURE_1D, 0, gl.GL_RGB, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_SHORT)
 
 
+def test_typed_3d_images(calls):
+    calls.record("glTexImage3D", "glTexSubImage3D")
+    volume = np.zeros((4, 2, 3, 1))
+    gl.glTexImage3Df(gl.GL_TEXTURE_3D, 0, gl.GL_LUMINANCE, 0, gl.GL_LUMINANCE, volume)
+    gl.glTexSubImage3Dub(gl.GL_TEXTURE_3D, 0, 1, 0, 2, gl.GL_LUMINANCE, volume)
+    (_, image), (_, sub) = calls.log
+    assert image[:9] == (gl.GL_TEXTURE_3D, 0, gl.GL_LUMINANCE, 4, 2, 3, 0, gl.GL_LUMINANCE, gl.GL_FLOAT)
+    assert sub[:10] == (gl.GL_TEXTURE_3D, 0, 1, 0, 2, 4, 2, 3, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE)
+
+
 def test_typed_draw_pixels_and_elements(calls):
     calls.record("glDrawPixels", "glDrawElements")
     gl.glDrawPixelsub(gl.GL_RGBA, np.zeros((3, 5, 4)))

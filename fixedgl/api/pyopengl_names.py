@@ -113,7 +113,7 @@ def glTexParameter(target: int, pname: int, parameter: Any) -> Any:  # noqa: N80
     return _core("glTexParameterfv")(target, pname, ArrayDatatype.asArray(parameter, gl.GL_FLOAT))
 
 
-# --- typed image and index functions (PyOpenGL's images.py and pointers.py) -----------------------
+# --- typed image and index functions (PyOpenGL's images.py, GL_1_2_images.py, pointers.py) -------
 # The suffix fixes the GL type; the image's width (and height) come from the array's shape, first
 # dimension first, exactly as PyOpenGL takes them.
 TYPE_SUFFIXES = {"b": gl.GL_BYTE, "d": gl.GL_DOUBLE, "f": gl.GL_FLOAT, "i": gl.GL_INT, "s": gl.GL_SHORT,
@@ -152,12 +152,25 @@ def _typed_images(suffix: str, gl_type: int) -> dict[str, Callable[..., Any]]:
         return _core("glTexSubImage2D")(target, level, xoffset, yoffset, width, height, format, gl_type,
                                         array)
 
+    def tex_image_3d(target: int, level: int, internalformat: int, border: int, format: int,
+                     pixels: Any) -> Any:
+        array, (width, height, depth) = _pixels(gl_type, pixels, 3, f"glTexImage3D{suffix}")
+        return _core("glTexImage3D")(target, level, internalformat, width, height, depth, border, format,
+                                     gl_type, array)
+
+    def tex_sub_image_3d(target: int, level: int, xoffset: int, yoffset: int, zoffset: int, format: int,
+                         pixels: Any) -> Any:
+        array, (width, height, depth) = _pixels(gl_type, pixels, 3, f"glTexSubImage3D{suffix}")
+        return _core("glTexSubImage3D")(target, level, xoffset, yoffset, zoffset, width, height, depth,
+                                        format, gl_type, array)
+
     def draw_pixels(format: int, pixels: Any) -> Any:
         array, (width, height) = _pixels(gl_type, pixels, 2, f"glDrawPixels{suffix}")
         return _core("glDrawPixels")(width, height, format, gl_type, array)
 
     return {"glTexImage1D": tex_image_1d, "glTexImage2D": tex_image_2d, "glTexSubImage1D": tex_sub_image_1d,
-            "glTexSubImage2D": tex_sub_image_2d, "glDrawPixels": draw_pixels}
+            "glTexSubImage2D": tex_sub_image_2d, "glTexImage3D": tex_image_3d,
+            "glTexSubImage3D": tex_sub_image_3d, "glDrawPixels": draw_pixels}
 
 
 def _typed_reads(gl_type: int) -> dict[str, Callable[..., Any]]:
