@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from compat_tests.mesa import JSON, GLModule, SceneFunction, add_scene
-from compat_tests.scenes.capture import compare_captures, feedback
+from compat_tests.scenes.capture import compare_captures, feedback, selection
 from compat_tests.scenes.common import GETTERS, errors, get
 
 Call = Callable[[GLModule], Any]
@@ -733,6 +733,33 @@ def _color_material(gl: GLModule) -> JSON:
 
 
 register("eval_fb_color_material", _color_material)
+
+
+def _selection(gl: GLModule) -> JSON:
+    """Evaluated primitives in GL_SELECT: each mesh's hit record (name, depth range)."""
+    _curve_setup(gl, colors=False)
+    _patch_setup(gl, 3, 4, colors=False)
+    gl.glMapGrid1f(6, 0.0, 1.0)
+    gl.glMapGrid2f(4, 0.0, 1.0, 3, 0.0, 1.0)
+
+    def draw(g: GLModule) -> None:
+        g.glInitNames()
+        g.glPushName(1)
+        g.glEvalMesh2(g.GL_FILL, 0, 4, 0, 3)
+        g.glLoadName(2)
+        g.glEvalMesh1(g.GL_LINE, 0, 6)
+        g.glLoadName(3)
+        g.glBegin(g.GL_POINTS)
+        g.glEvalPoint2(2, 1)
+        g.glEnd()
+        g.glLoadName(4)
+        g.glEvalMesh2(g.GL_POINT, 5, 6, 0, 3)  # outside the view volume: no hit
+        g.glPopName()
+
+    return {"capture": selection(gl, draw), "errors": errors(gl)}
+
+
+register("eval_select", _selection)
 
 
 # --- hostile input ------------------------------------------------------------------------------------
