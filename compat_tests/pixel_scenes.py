@@ -707,3 +707,171 @@ def bezier_curves_and_colored_mesh(gl: GLModule) -> None:
     for i in range(31):
         gl.glEvalCoord1f(i / 30.0)
     gl.glEnd()
+
+
+# --- pixel rectangles: glBitmap, glDrawPixels, glCopyPixels ----------------------------------------
+
+# An 8x13 glyph ("A"), rows bottom first, one byte per row (GLUT's bitmap font layout).
+GLYPH_A = bytes([0x00, 0x00, 0xC3, 0xC3, 0xC3, 0xC3, 0xFF, 0xC3, 0xC3, 0xC3, 0x66, 0x3C, 0x18])
+
+
+@pixel_scene()
+def bitmap_glyphs(gl: GLModule) -> None:
+    """Text as glBitmap draws it: glyphs advancing the raster position, the color taken at
+    glRasterPos, an origin offset, a glyph moved partly off the window, depth-tested glyphs."""
+    clear(gl)
+    ortho(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glColor3f(1.0, 0.9, 0.2)
+    gl.glRasterPos2i(8, 100)
+    gl.glColor3f(0.0, 0.0, 1.0)  # after glRasterPos: the raster color stays yellow
+    for _ in range(10):
+        gl.glBitmap(8, 13, 0.0, 0.0, 10.0, 0.0, GLYPH_A)
+    gl.glColor3f(0.3, 1.0, 0.4)
+    gl.glRasterPos2f(20.5, 70.25)
+    for k in range(6):
+        gl.glBitmap(8, 13, 2.0, 3.0, 9.0, -4.0 + k, GLYPH_A)
+    gl.glColor3f(1.0, 0.3, 0.3)
+    gl.glRasterPos2i(4, 40)
+    gl.glBitmap(0, 0, 0.0, 0.0, -8.0, 0.0, None)  # the position may leave the window (still valid)
+    for _ in range(4):
+        gl.glBitmap(8, 13, 0.0, 0.0, 8.0, 0.0, GLYPH_A)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glColor3f(0.5, 0.5, 0.5)
+    gl.glRectf(60.0, 10.0, 100.0, 30.0)  # at z = 0
+    gl.glColor3f(0.2, 0.8, 1.0)
+    gl.glRasterPos3f(56.0, 14.0, 0.5)  # behind the rectangle (glOrtho's z is negated)
+    for _ in range(5):
+        gl.glBitmap(8, 13, 0.0, 0.0, 9.0, 0.0, GLYPH_A)
+
+
+def _gradient(width: int, height: int, channels: int, dtype: Any = np.uint8) -> np.ndarray:
+    i, j = np.indices((height, width))
+    layers = [i / (height - 1), j / (width - 1), ((i + j) % 5) / 4.0, 0.25 + 0.75 * (i % 2)][:channels]
+    image = np.stack(layers, axis=-1)
+    return (image * 255).astype(np.uint8) if dtype == np.uint8 else image.astype(dtype)
+
+
+@pixel_scene()
+def drawpixels_formats_zoom(gl: GLModule) -> None:
+    """glDrawPixels of RGB, RGBA, LUMINANCE and LUMINANCE_ALPHA bytes and RGBA floats, zoomed by
+    2, mirrored (-1), stretched (1.6 x 0.4: no pixel center falls on an image pixel's edge, where
+    Mesa's sampling rounds either way), blended, with an unpack row length and skips."""
+    clear(gl)
+    ortho(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glRasterPos2i(4, 4)
+    gl.glDrawPixels(16, 12, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _gradient(16, 12, 3))
+    gl.glPixelZoom(2.0, 2.0)
+    gl.glRasterPos2i(30, 4)
+    gl.glDrawPixels(16, 12, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _gradient(16, 12, 4))
+    gl.glPixelZoom(-1.0, 1.0)
+    gl.glRasterPos2i(100, 4)
+    gl.glDrawPixels(16, 12, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, _gradient(16, 12, 1))
+    gl.glPixelZoom(1.6, 0.4)
+    gl.glRasterPos2f(4.0, 50.0)
+    gl.glDrawPixels(20, 20, gl.GL_RGBA, gl.GL_FLOAT, _gradient(20, 20, 4, np.float32))
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glRasterPos2i(40, 40)
+    luminance_alpha = _gradient(24, 24, 4)[..., [0, 3]].copy()
+    gl.glDrawPixels(24, 24, gl.GL_LUMINANCE_ALPHA, gl.GL_UNSIGNED_BYTE, luminance_alpha)
+    gl.glDisable(gl.GL_BLEND)
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 16)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 4)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 2)
+    gl.glRasterPos2i(80, 80)
+    gl.glDrawPixels(10, 8, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _gradient(16, 12, 3))
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 0)
+    gl.glRasterPos2i(100, 100)
+    packed = (_gradient(8, 8, 3).astype(np.uint16) >> np.array([3, 2, 3], dtype=np.uint16))
+    words = (packed[..., 0] << 11) | (packed[..., 1] << 5) | packed[..., 2]
+    gl.glPixelZoom(3.0, 3.0)
+    gl.glDrawPixels(8, 8, gl.GL_RGB, gl.GL_UNSIGNED_SHORT_5_6_5, words.astype(np.uint16))
+
+
+@pixel_scene()
+def drawpixels_transfer_and_depth(gl: GLModule) -> None:
+    """Pixel transfer on glDrawPixels (scales and biases, color indices through the I_TO_* maps),
+    depth-tested rectangles, and depth images (GL_DEPTH_COMPONENT) that hide a quad. Not here:
+    GL_MAP_COLOR and GL_INDEX_OFFSET, which llvmpipe's glDrawPixels does not apply as the spec says
+    (its color maps are 2D texture look-ups that mix channels); glReadPixels covers them
+    (compat_tests/scenes/pixels_state.py, read-transfer)."""
+    clear(gl)
+    ortho(gl)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    image = _gradient(24, 24, 3)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_BLUE_BIAS, 0.25)
+    gl.glRasterPos2i(4, 4)
+    gl.glDrawPixels(24, 24, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glPixelTransferf(gl.GL_GREEN_SCALE, -1.0)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 1.0)
+    gl.glRasterPos2i(34, 4)
+    gl.glDrawPixels(24, 24, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glPixelTransferf(gl.GL_GREEN_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.0)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_BLUE_BIAS, 0.0)
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_R, 4, (1.0, 0.0, 0.0, 1.0))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_G, 4, (0.0, 1.0, 0.0, 1.0))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_B, 4, (0.0, 0.0, 1.0, 0.5))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_A, 1, (1.0,))
+    i, j = np.indices((16, 16))
+    indices = ((i // 4 + j // 4) % 4).astype(np.uint8)
+    gl.glPixelZoom(2.0, 2.0)
+    gl.glRasterPos2i(64, 4)
+    gl.glDrawPixels(16, 16, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE, indices)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glColor3f(0.9, 0.5, 0.1)
+    gl.glBegin(gl.GL_QUADS)  # a quad at window z 0.5
+    for x, y in ((4, 40), (124, 40), (124, 120), (4, 120)):
+        gl.glVertex3f(x, y, 0.0)
+    gl.glEnd()
+    gl.glRasterPos3f(10.0, 50.0, 0.5)  # window z 0.25: in front
+    gl.glDrawPixels(24, 24, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glRasterPos3f(40.0, 50.0, -0.5)  # window z 0.75: hidden
+    gl.glDrawPixels(24, 24, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    depth = np.where((i + j) % 8 < 4, 0.2, 0.9).astype(np.float32)
+    gl.glColor3f(0.2, 0.3, 1.0)  # the color of depth images' fragments
+    gl.glRasterPos2i(70, 50)
+    gl.glPixelZoom(3.0, 3.0)
+    gl.glDrawPixels(16, 16, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, depth)
+
+
+@pixel_scene()
+def copypixels_zoom(gl: GLModule) -> None:
+    """glCopyPixels of a drawn triangle: as it is, zoomed, mirrored, with a color scale, and an
+    overlapping copy onto itself."""
+    clear(gl)
+    ortho(gl)
+    gl.glShadeModel(gl.GL_SMOOTH)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glVertex2f(4.0, 4.0)
+    gl.glColor3f(0.0, 1.0, 0.0)
+    gl.glVertex2f(36.0, 4.0)
+    gl.glColor3f(0.0, 0.0, 1.0)
+    gl.glVertex2f(20.0, 36.0)
+    gl.glEnd()
+    gl.glRasterPos2i(44, 4)
+    gl.glCopyPixels(0, 0, 40, 40, gl.GL_COLOR)
+    gl.glPixelZoom(2.0, 1.6)
+    gl.glRasterPos2i(4, 44)
+    gl.glCopyPixels(0, 0, 40, 40, gl.GL_COLOR)
+    gl.glPixelZoom(-1.0, -1.0)
+    gl.glRasterPos2i(124, 124)
+    gl.glCopyPixels(0, 0, 40, 40, gl.GL_COLOR)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glPixelTransferf(gl.GL_GREEN_SCALE, 0.25)
+    gl.glPixelTransferf(gl.GL_RED_BIAS, 0.5)
+    gl.glRasterPos2i(88, 4)
+    gl.glCopyPixels(0, 0, 40, 40, gl.GL_COLOR)
+    gl.glPixelTransferf(gl.GL_GREEN_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_RED_BIAS, 0.0)
+    gl.glRasterPos2i(10, 10)
+    gl.glCopyPixels(0, 0, 30, 30, gl.GL_COLOR)  # overlapping: the source is read first
