@@ -324,9 +324,12 @@ def evaluate(ctx: Context, u: np.ndarray, v: np.ndarray | None = None) -> dict[s
 
 
 def _eval_coord(ctx: Context, u: float, v: float | None = None) -> None:
-    """glEvalCoord: a vertex with the evaluated attributes, inside glBegin/glEnd only."""
+    """glEvalCoord: a vertex with the evaluated attributes, inside glBegin/glEnd only (outside,
+    like glVertex, it draws nothing)."""
+    if ctx.immediate is None:
+        return
     evaluated = evaluate(ctx, np.array([u], np.float32), None if v is None else np.array([v], np.float32))
-    if evaluated is None or ctx.immediate is None:
+    if evaluated is None:
         return
     position = tuple(float(x) for x in evaluated.pop("position")[0])
     attributes = {name: tuple(float(x) for x in values[0]) for name, values in evaluated.items()}
