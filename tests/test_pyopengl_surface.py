@@ -383,7 +383,9 @@ def test_array_datatype_class_methods():
     assert GLfloatArray.arraySize([[1, 2], [3, 4]]) == 4 and GLfloatArray.dimensions([[1, 2, 3]]) == (1, 3)
     assert ArrayDatatype.arrayToGLType(data) == gl.GL_FLOAT
     assert ArrayDatatype.dataPointer(data) == data.ctypes.data
-    assert ArrayDatatype.voidDataPointer(data).value == data.ctypes.data
+    pointer = ArrayDatatype.voidDataPointer(data)
+    assert isinstance(pointer, ctypes.c_void_p) and pointer.value == data.ctypes.data
+    assert pointer.array is data  # kept alive with the pointer
     assert GLfloatArray.typedPointer(data)[0] == 0.0
     assert list(GLubyteArray.asArray(b"ab")) == [97, 98]
 

@@ -39,6 +39,15 @@ def _as_numpy(value: Any, dtype: Any = None) -> np.ndarray:
         raise TypeError(f"expected an array of numbers, got {value!r}") from None
 
 
+class DataPointer(ctypes.c_void_p):
+    """The address of a numpy array's data, holding the array: it stays valid while the pointer
+    lives, and fixedgl's functions can read the data from ``.array`` instead of the raw address."""
+
+    def __init__(self, array: np.ndarray) -> None:
+        super().__init__(int(array.ctypes.data))
+        self.array = array
+
+
 class ArrayDatatype:
     """The untyped array class: ``asArray`` keeps the value's own element type."""
 
@@ -91,8 +100,10 @@ class ArrayDatatype:
         return int(np.ascontiguousarray(cls.asArray(value)).ctypes.data)
 
     @classmethod
-    def voidDataPointer(cls, value: Any) -> ctypes.c_void_p:  # noqa: N802
-        return ctypes.c_void_p(cls.dataPointer(value))
+    def voidDataPointer(cls, value: Any) -> DataPointer:  # noqa: N802
+        """The data's address as a ``c_void_p`` that keeps the array (``.array``) alive and findable."""
+        array = np.ascontiguousarray(cls.asArray(value))
+        return DataPointer(array)
 
     @classmethod
     def typedPointer(cls, value: Any) -> Any:  # noqa: N802
@@ -146,8 +157,8 @@ def as_offset_or_array(value: Any, typeCode: int | None = None) -> Any:  # noqa:
 
 
 __all__ = [
-    "ArrayDatatype", "GL_CONSTANT_TO_ARRAY_TYPE", "GLbooleanArray", "GLbyteArray", "GLcharARBArray",
-    "GLcharArray", "GLclampdArray", "GLclampfArray", "GLdoubleArray", "GLenumArray", "GLfloat16Array",
+    "ArrayDatatype", "DataPointer", "GL_CONSTANT_TO_ARRAY_TYPE", "GLbooleanArray", "GLbyteArray",
+    "GLcharARBArray", "GLcharArray", "GLclampdArray", "GLclampfArray", "GLdoubleArray", "GLenumArray", "GLfloat16Array",
     "GLfloatArray", "GLint64Array", "GLintArray", "GLintptrArray", "GLshortArray", "GLsizeiArray",
     "GLsizeiptrArray", "GLubyteArray", "GLuint64Array", "GLuintArray", "GLushortArray", "GLvoidpArray",
     "as_offset_or_array", "buffer_offset",
