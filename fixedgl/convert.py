@@ -105,7 +105,8 @@ def check_integer_range(call: str, values: tuple[float, ...], kind: str) -> None
 # --- float state read back as integers -------------------------------------------------------
 # Mesa 22.3 converts in C: FLOAT_TO_INT for colors, normals and matrices, (GLint) truncation for
 # light positions and spot parameters, IROUND for shininess and color indexes. Out of range, the
-# x86 conversion instruction gives INT32_MIN; fixedgl reproduces that so queries agree exactly.
+# x86 truncating conversion gives INT32_MIN, IROUND's lroundf the low bits of a 64-bit result;
+# fixedgl reproduces both so queries agree exactly.
 
 
 def _to_int32(values: np.ndarray) -> np.ndarray:
@@ -138,12 +139,33 @@ def float_to_int_truncated(values: Any) -> np.ndarray:
 
 
 def float_to_int_rounded(values: Any) -> np.ndarray:
-    """Round half away from zero (Mesa's IROUND)."""
+    """Round half away from zero (Mesa's IROUND, ``(int) lroundf(f)``). Out of the int range the
+    64-bit result keeps its low 32 bits (3e9 reads as -1294967296); beyond the 64-bit range and
+    for NaN, lroundf's LONG_MIN keeps 0."""
     v = _as_gl_float(values)
-    return _to_int32(np.where(v >= 0, v + 0.5, v - 0.5))
+    rounded = np.sign(v) * np.floor(np.abs(v) + 0.5)
+    out = np.zeros(v.shape, dtype=np.int64)
+    ok = np.isfinite(rounded) & (np.abs(rounded) < 2.0**63)
+    out[ok] = rounded[ok].astype(np.int64)
+    return out.astype(np.int32)  # numpy keeps the low 32 bits, as C's (int) does
 
 
-def unsigned_to_int_saturated(values: Any) -> np.ndarray:
-    """GLuint state (stencil masks) as integers: values above the largest int read as it (Mesa's
-    TYPE_UINT conversion)."""
+def integer_to_int(values: Any) -> np.ndarray:
+    """Integer state (GLint and GLuint values kept as Python ints: stencil and index masks, clear
+    values) read exactly; GLuint values above the largest int read as it (Mesa's TYPE_UINT)."""
     return np.minimum(np.trunc(np.asarray(values, dtype=np.float64)), INT32_MAX).astype(np.int32)
+
+
+def clamp(value: float, low: float, high: float) -> float:
+    """``value`` clamped to [low, high] as Mesa's CLAMP macro does it: NaN becomes ``low``."""
+    return (high if value > high else value) if value > low else low
+
+
+def to_gl_uint_bits(value: float) -> int:
+    """A float stored into a 32-bit integer as Mesa's C cast does on x86-64: truncated through a
+    64-bit integer, the low 32 bits kept (NaN, infinities and values beyond 2^63 give 0), returned
+    as the signed GLint that holds them."""
+    if not np.isfinite(value) or abs(value) >= 2.0**63:
+        return 0
+    bits = int(value) & 0xFFFFFFFF
+    return bits - (1 << 32) if bits >> 31 else bits

@@ -21,6 +21,7 @@ from compat_tests.scenes.common import errors
 
 Call = Callable[[GLModule], Any]
 BAD_ENUM = 0x1234
+NAN, INF = float("nan"), float("inf")
 STATE_GETTERS = ("glGetFloatv", "glGetIntegerv", "glGetBooleanv", "glGetDoublev")
 
 
@@ -118,6 +119,8 @@ FOG = Area(
         "glFogfv-GL_FOG_COLOR-out_of_range": lambda gl: gl.glFogfv(gl.GL_FOG_COLOR, (-0.5, 1.5, 0.5, 2.0)),
         "glFogiv-GL_FOG_COLOR": lambda gl: gl.glFogiv(gl.GL_FOG_COLOR, (2**30, -(2**30), 2**31 - 1, 0)),
         "glFogf-GL_FOG_COLOR": lambda gl: gl.glFogf(gl.GL_FOG_COLOR, 0.5),
+        "glFogfv-GL_FOG_COLOR-nan_inf": lambda gl: gl.glFogfv(gl.GL_FOG_COLOR, (NAN, INF, -INF, 0.5)),
+        "glFogf-GL_FOG_DENSITY-nan": lambda gl: gl.glFogf(gl.GL_FOG_DENSITY, NAN),
         "glFogi-GL_FOG_COLOR": lambda gl: gl.glFogi(gl.GL_FOG_COLOR, 2**30),
         "glFogi-GL_FOG_COORD_SRC": lambda gl: gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD),
         "glFogf-GL_FOG_COORD_SRC-depth": lambda gl: (gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD),
@@ -131,6 +134,9 @@ FOG = Area(
         "glFogfv-bad_pname": lambda gl: gl.glFogfv(BAD_ENUM, (1.0, 1.0, 1.0, 1.0)),
         "glFogi-GL_FOG_MODE-bad": lambda gl: gl.glFogi(gl.GL_FOG_MODE, BAD_ENUM),
         "glFogi-GL_FOG_MODE-GL_FOG": lambda gl: gl.glFogi(gl.GL_FOG_MODE, gl.GL_FOG),
+        "glFogf-GL_FOG_MODE-nan": lambda gl: gl.glFogf(gl.GL_FOG_MODE, NAN),
+        "glFogf-GL_FOG_MODE-huge": lambda gl: gl.glFogf(gl.GL_FOG_MODE, 1e30),
+        "glFogf-GL_FOG_DENSITY-minus_inf": lambda gl: gl.glFogf(gl.GL_FOG_DENSITY, -INF),
         "glFogf-GL_FOG_DENSITY-negative": lambda gl: gl.glFogf(gl.GL_FOG_DENSITY, -0.5),
         "glFogi-GL_FOG_DENSITY-negative": lambda gl: gl.glFogi(gl.GL_FOG_DENSITY, -1),
         "glFogi-GL_FOG_COORD_SRC-bad": lambda gl: gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_LINEAR),
@@ -180,6 +186,7 @@ ACCUM = Area(
     calls={
         "glClearAccum": lambda gl: gl.glClearAccum(0.25, -0.5, 0.75, 1.0),
         "glClearAccum-clamped": lambda gl: gl.glClearAccum(-2.0, 1.5, 0.125, -1.0),
+        "glClearAccum-nan_inf": lambda gl: gl.glClearAccum(NAN, INF, -INF, 0.5),
         **{f"glAccum-{op}": (lambda gl, op=op: gl.glAccum(_e(gl, op), 0.5))
            for op in ("GL_ACCUM", "GL_LOAD", "GL_RETURN", "GL_MULT", "GL_ADD")},
     },
@@ -226,6 +233,10 @@ COLOR_BUFFER = Area(
         "glClearIndex": lambda gl: gl.glClearIndex(7.0),
         "glClearIndex-fraction": lambda gl: gl.glClearIndex(2.75),
         "glClearIndex-large": lambda gl: gl.glClearIndex(1000.0),
+        "glClearIndex-negative": lambda gl: gl.glClearIndex(-3.5),
+        "glClearIndex-above_int_range": lambda gl: gl.glClearIndex(3e9),
+        "glClearIndex-nan": lambda gl: (gl.glClearIndex(5.0), gl.glClearIndex(NAN)),
+        "glIndexMask-high_bit": lambda gl: gl.glIndexMask(0x80000001),
         "glEnable-GL_COLOR_LOGIC_OP": lambda gl: gl.glEnable(gl.GL_COLOR_LOGIC_OP),
         "glEnable-GL_INDEX_LOGIC_OP": lambda gl: gl.glEnable(gl.GL_INDEX_LOGIC_OP),
     },
@@ -272,6 +283,7 @@ MULTISAMPLE = Area(
         "glSampleCoverage": lambda gl: gl.glSampleCoverage(0.375, gl.GL_TRUE),
         "glSampleCoverage-clamped_high": lambda gl: gl.glSampleCoverage(1.5, gl.GL_FALSE),
         "glSampleCoverage-clamped_low": lambda gl: gl.glSampleCoverage(-0.5, gl.GL_TRUE),
+        "glSampleCoverage-nan": lambda gl: gl.glSampleCoverage(NAN, gl.GL_FALSE),
         "glDisable-GL_MULTISAMPLE": lambda gl: gl.glDisable(gl.GL_MULTISAMPLE),
         "glEnable-GL_SAMPLE_ALPHA_TO_COVERAGE": lambda gl: gl.glEnable(gl.GL_SAMPLE_ALPHA_TO_COVERAGE),
         "glEnable-GL_SAMPLE_COVERAGE": lambda gl: gl.glEnable(gl.GL_SAMPLE_COVERAGE),
@@ -352,6 +364,8 @@ POINT = Area(
             gl.GL_POINT_FADE_THRESHOLD_SIZE, [-2.0]),
         "glPointParameteri-GL_POINT_SPRITE_COORD_ORIGIN-bad": lambda gl: gl.glPointParameteri(
             gl.GL_POINT_SPRITE_COORD_ORIGIN, gl.GL_FRONT),
+        "glPointParameterf-GL_POINT_SPRITE_COORD_ORIGIN-nan": lambda gl: gl.glPointParameterf(
+            gl.GL_POINT_SPRITE_COORD_ORIGIN, NAN),
     },
 )
 

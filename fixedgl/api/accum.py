@@ -26,7 +26,8 @@ ACCUM_OPS = (gl.GL_ACCUM, gl.GL_LOAD, gl.GL_RETURN, gl.GL_MULT, gl.GL_ADD)
 
 @entry_point()
 def glClearAccum(ctx: Context, red: float, green: float, blue: float, alpha: float) -> None:
-    rgba = tuple(min(max(convert.scalar("glClearAccum", v), -1.0), 1.0) for v in (red, green, blue, alpha))
+    values = (red, green, blue, alpha)
+    rgba = tuple(convert.clamp(convert.scalar("glClearAccum", v), -1.0, 1.0) for v in values)
     ctx.accum = replace(ctx.accum, clear=rgba)
 
 

@@ -51,7 +51,7 @@ def _set_fog(ctx: Context, call: str, pname: int, values: tuple[float, ...]) -> 
             raise invalid_enum(f"{call}: {first!r} is not GL_FOG_COORD or GL_FRAGMENT_DEPTH")
         value = convert.named(value, FOG_COORD_SOURCES)
     elif field == "color":
-        value = tuple(min(max(v, 0.0), 1.0) for v in values)
+        value = tuple(convert.clamp(v, 0.0, 1.0) for v in values)
     else:
         if field == "density" and convert.as_gl_float(first) < 0:
             raise invalid_value(f"{call}: the fog density {first} is negative")

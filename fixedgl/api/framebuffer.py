@@ -69,7 +69,7 @@ PIXEL_STORE_IGNORED = (gl.GL_PACK_SWAP_BYTES, gl.GL_UNPACK_SWAP_BYTES, gl.GL_PAC
 
 
 def _unit(call: str, value: Any) -> float:
-    return min(max(convert.scalar(call, value), 0.0), 1.0)
+    return convert.clamp(convert.scalar(call, value), 0.0, 1.0)
 
 
 def framebuffer_of(ctx: Context) -> Framebuffer:
@@ -218,14 +218,14 @@ def glReadBuffer(ctx: Context, mode: int) -> None:
 
 @entry_point()
 def glIndexMask(ctx: Context, mask: int) -> None:
-    bits = convert.integer("glIndexMask", mask) & 0xFFFFFFFF
-    ctx.color_buffer = replace(ctx.color_buffer, index_mask=bits - (1 << 32) if bits >> 31 else bits)
+    mask = convert.to_gl_uint_bits(convert.integer("glIndexMask", mask))
+    ctx.color_buffer = replace(ctx.color_buffer, index_mask=mask)
 
 
 @entry_point()
 def glClearIndex(ctx: Context, c: float) -> None:
-    ctx.color_buffer = replace(ctx.color_buffer, index_clear=int(convert.as_gl_float(convert.scalar(
-        "glClearIndex", c))))
+    index = convert.to_gl_uint_bits(convert.as_gl_float(convert.scalar("glClearIndex", c)))
+    ctx.color_buffer = replace(ctx.color_buffer, index_clear=index)
 
 
 @entry_point()
@@ -303,8 +303,8 @@ QUERIES = {
     gl.GL_LOGIC_OP_MODE: (lambda c: c.color_buffer.logic_op, "exact"),
     gl.GL_DRAW_BUFFER: (lambda c: c.color_buffer.draw_buffer, "exact"),
     gl.GL_READ_BUFFER: (lambda c: c.read_buffer, "exact"),
-    gl.GL_INDEX_WRITEMASK: (lambda c: c.color_buffer.index_mask, "exact"),
-    gl.GL_INDEX_CLEAR_VALUE: (lambda c: c.color_buffer.index_clear, "exact"),
+    gl.GL_INDEX_WRITEMASK: (lambda c: c.color_buffer.index_mask, "integer"),
+    gl.GL_INDEX_CLEAR_VALUE: (lambda c: c.color_buffer.index_clear, "integer"),
     gl.GL_SAMPLE_COVERAGE_VALUE: (lambda c: c.multisample.coverage_value, "rounded"),
     gl.GL_SAMPLE_COVERAGE_INVERT: (lambda c: c.multisample.coverage_invert, "exact"),
     # The framebuffer has no sample buffers and no aux buffers.

@@ -56,12 +56,12 @@ __all__ = ["glGetBooleanv", "glGetDoublev", "glGetError", "glGetFloatv", "glGetI
 Reader = Callable[[Context], Any]
 # Integer conversions by kind. "mapped": colors/normals/matrices (Mesa's FLOAT_TO_INT);
 # "rounded": other floats; "exact": values that already are integers (enums, counts, booleans);
-# "unsigned": GLuint values (stencil masks), saturated at the largest int.
+# "integer": integer state beyond float32's precision (masks, clear values), GLuint saturated.
 TO_INT = {
     "mapped": convert.float_to_int_mapped,
     "rounded": convert.float_to_int_rounded,
     "exact": convert.float_to_int_truncated,
-    "unsigned": convert.unsigned_to_int_saturated,
+    "integer": convert.integer_to_int,
 }
 
 

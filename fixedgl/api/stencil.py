@@ -58,12 +58,12 @@ def glClearStencil(ctx: Context, s: int) -> None:
 
 QUERIES = {
     gl.GL_STENCIL_FUNC: (lambda c: c.stencil.func, "exact"),
-    gl.GL_STENCIL_REF: (lambda c: min(max(c.stencil.ref, 0), (1 << c.stencil_bits) - 1), "exact"),
-    gl.GL_STENCIL_VALUE_MASK: (lambda c: c.stencil.value_mask, "unsigned"),
+    gl.GL_STENCIL_REF: (lambda c: min(max(c.stencil.ref, 0), (1 << c.stencil_bits) - 1), "integer"),
+    gl.GL_STENCIL_VALUE_MASK: (lambda c: c.stencil.value_mask, "integer"),
     gl.GL_STENCIL_FAIL: (lambda c: c.stencil.fail, "exact"),
     gl.GL_STENCIL_PASS_DEPTH_FAIL: (lambda c: c.stencil.depth_fail, "exact"),
     gl.GL_STENCIL_PASS_DEPTH_PASS: (lambda c: c.stencil.depth_pass, "exact"),
-    gl.GL_STENCIL_WRITEMASK: (lambda c: c.stencil.write_mask, "unsigned"),
-    gl.GL_STENCIL_CLEAR_VALUE: (lambda c: c.stencil.clear, "exact"),
+    gl.GL_STENCIL_WRITEMASK: (lambda c: c.stencil.write_mask, "integer"),
+    gl.GL_STENCIL_CLEAR_VALUE: (lambda c: c.stencil.clear, "integer"),
     gl.GL_STENCIL_BITS: (lambda c: c.stencil_bits, "exact"),
 }
