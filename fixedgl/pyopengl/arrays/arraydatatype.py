@@ -158,8 +158,8 @@ def as_offset_or_array(value: Any, typeCode: int | None = None) -> Any:  # noqa:
 
 __all__ = [
     "ArrayDatatype", "DataPointer", "GL_CONSTANT_TO_ARRAY_TYPE", "GLbooleanArray", "GLbyteArray",
-    "GLcharARBArray", "GLcharArray", "GLclampdArray", "GLclampfArray", "GLdoubleArray", "GLenumArray", "GLfloat16Array",
-    "GLfloatArray", "GLint64Array", "GLintArray", "GLintptrArray", "GLshortArray", "GLsizeiArray",
-    "GLsizeiptrArray", "GLubyteArray", "GLuint64Array", "GLuintArray", "GLushortArray", "GLvoidpArray",
-    "as_offset_or_array", "buffer_offset",
+    "GLcharARBArray", "GLcharArray", "GLclampdArray", "GLclampfArray", "GLdoubleArray", "GLenumArray",
+    "GLfloat16Array", "GLfloatArray", "GLint64Array", "GLintArray", "GLintptrArray", "GLshortArray",
+    "GLsizeiArray", "GLsizeiptrArray", "GLubyteArray", "GLuint64Array", "GLuintArray", "GLushortArray",
+    "GLvoidpArray", "as_offset_or_array", "buffer_offset",
 ]
