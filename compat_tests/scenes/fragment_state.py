@@ -600,6 +600,12 @@ def _accum_ops(gl: GLModule) -> Any:
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     gl.glAccum(gl.GL_RETURN, 0.0)
     frames["draw_buffer_none"] = _pixels(gl)
+    gl.glDrawBuffer(gl.GL_FRONT)
+    gl.glReadBuffer(gl.GL_NONE)
+    gl.glAccum(gl.GL_LOAD, 1.0)  # reads no color: the accumulation buffer keeps its 0.9s
+    gl.glReadBuffer(gl.GL_FRONT)
+    gl.glAccum(gl.GL_RETURN, 1.0)
+    frames["read_buffer_none"] = _pixels(gl)
     return {"frames": frames, "errors": errors(gl)}
 
 
