@@ -43,6 +43,10 @@ MODULES = {
     "OpenGL.GL": "fixedgl.GL",
     "OpenGL.GLU": "fixedgl.GLU",
     "OpenGL.GLUT": "fixedgl.GLUT",
+    "OpenGL.GL.exceptional": "fixedgl.GL",  # PyOpenGL's own GL submodules: fixedgl.GL has their names
+    "OpenGL.GL.glget": "fixedgl.GL",
+    "OpenGL.GL.images": "fixedgl.GL",
+    "OpenGL.GL.pointers": "fixedgl.GL",
     "OpenGL.GLU.projection": "fixedgl.GLU",  # PyOpenGL's GLU and GLUT submodules: fixedgl's
     "OpenGL.GLU.quadrics": "fixedgl.GLU",    # modules have all their names
     "OpenGL.GLUT.fonts": "fixedgl.GLUT",

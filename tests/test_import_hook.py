@@ -210,7 +210,8 @@ def test_pyopengl_helper_modules(hook):
 
 def test_glu_and_glut_submodules(hook):
     namespace: dict = {}
-    exec("from OpenGL.GLUT.freeglut import glutLeaveMainLoop\n"
+    exec("from OpenGL.GL.images import glTexImage2Dub\n"
+         "from OpenGL.GLUT.freeglut import glutLeaveMainLoop\n"
          "from OpenGL.GLUT.fonts import GLUT_BITMAP_9_BY_15\n"
          "from OpenGL.GLU.quadrics import gluNewQuadric", namespace)
     import fixedgl.GLU

@@ -282,6 +282,29 @@ def test_an_alias_is_its_core_function():
     assert bool(window_pos.glWindowPos2iMESA) == hasattr(gl, "glWindowPos2i")
 
 
+@pytest.mark.parametrize("module, name, core", [
+    ("ARB.multitexture", "glActiveTextureARB", "glActiveTexture"),
+    ("ARB.vertex_buffer_object", "glBindBufferARB", "glBindBuffer"),
+    ("ARB.window_pos", "glWindowPos2iARB", "glWindowPos2i"),
+    ("MESA.window_pos", "glWindowPos2iMESA", "glWindowPos2i"),
+    ("ARB.point_parameters", "glPointParameterfARB", "glPointParameterf"),
+    ("EXT.point_parameters", "glPointParameterfEXT", "glPointParameterf"),
+    ("EXT.fog_coord", "glFogCoordfEXT", "glFogCoordf"),
+    ("EXT.secondary_color", "glSecondaryColor3fEXT", "glSecondaryColor3f"),
+    ("EXT.blend_color", "glBlendColorEXT", "glBlendColor"),
+    ("EXT.blend_minmax", "glBlendEquationEXT", "glBlendEquation"),
+    ("EXT.blend_func_separate", "glBlendFuncSeparateEXT", "glBlendFuncSeparate"),
+    ("ARB.transpose_matrix", "glLoadTransposeMatrixfARB", "glLoadTransposeMatrixf"),
+])
+def test_extension_functions_alias_their_core_function(module, name, core):
+    assert extension_table.MODULES[module][2][name] == core
+    stand_in = importlib.import_module(f"fixedgl.GL.{module}")
+    if hasattr(gl, core):
+        assert getattr(stand_in, name) is getattr(gl, core)
+    else:
+        assert isinstance(getattr(stand_in, name), NullFunction)
+
+
 def test_functions_without_a_core_counterpart_are_null():
     from fixedgl.GL.EXT import vertex_array
     from fixedgl.GL.MESA import window_pos
