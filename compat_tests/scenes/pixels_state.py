@@ -16,7 +16,7 @@ from collections.abc import Callable
 from typing import Any
 
 from compat_tests.mesa import GLModule, add_scene
-from compat_tests.scenes.capture import compare_captures, feedback, on_mesa
+from compat_tests.scenes.capture import compare_captures, feedback, on_mesa, selection
 from compat_tests.scenes.common import GETTERS, errors, get
 
 Call = Callable[[GLModule], Any]
@@ -525,3 +525,69 @@ def _feedback(type: str) -> Callable[[GLModule], Any]:
 
 for _type in ("GL_2D", "GL_3D_COLOR", "GL_4D_COLOR_TEXTURE"):
     register(f"feedback-{_type}", _feedback(_type), compare=compare_captures)
+
+
+def _selection_draw(gl: GLModule) -> None:
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(0.0, 4.0, 0.0, 4.0, -1.0, 1.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glInitNames()
+    gl.glPushName(1)
+    gl.glRasterPos3f(1.0, 1.0, 0.5)  # a valid position is a hit at its depth
+    gl.glLoadName(2)
+    gl.glRasterPos3f(9.0, 1.0, 0.5)  # an invalid one is none
+    gl.glLoadName(3)
+    gl.glWindowPos3f(1.0, 1.0, 0.75)
+    gl.glLoadName(4)
+    gl.glBitmap(8, 1, 0.0, 0.0, 1.0, 0.0, b"\xff")  # bitmaps and images draw nothing, hit nothing
+    gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"\xff" * 4)
+
+
+register("selection", lambda gl: {"capture": selection(gl, _selection_draw), "errors": errors(gl)},
+         compare=compare_captures)
+
+
+def _stencil_and_depth_images(transfer: bool) -> Callable[[GLModule], Any]:
+    """glDrawPixels and glCopyPixels of stencil indices and depths, read back; with ``transfer``,
+    the copies shift and offset the indices and scale the depths."""
+
+    def run(gl: GLModule) -> Any:
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glOrtho(0.0, 4.0, 0.0, 4.0, -1.0, 1.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        found = {}
+        gl.glRasterPos2i(0, 0)
+        gl.glStencilMask(0x3F)
+        gl.glDrawPixels(2, 2, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE, bytes([1, 2, 200, 77]))
+        found["stencil_drawn"] = list(gl.glReadPixels(0, 0, 4, 4, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE))
+        gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 1 if transfer else 0)
+        gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 3 if transfer else 0)
+        gl.glRasterPos2i(2, 2)
+        gl.glCopyPixels(0, 0, 2, 2, gl.GL_STENCIL)
+        gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 0)
+        gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 0)
+        found["stencil_copied"] = list(gl.glReadPixels(0, 0, 4, 4, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE))
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDepthFunc(gl.GL_ALWAYS)
+        gl.glColor3f(0.5, 0.25, 1.0)
+        gl.glRasterPos2i(1, 0)
+        gl.glDrawPixels(2, 2, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, (0.25, 0.5, 0.75, 1.0))
+        found["depth_drawn"] = gl.glReadPixels(0, 0, 4, 4, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_SHORT)
+        found["color_of_depth_image"] = list(gl.glReadPixels(0, 0, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
+        gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 0.5 if transfer else 1.0)
+        gl.glRasterPos2i(2, 2)
+        gl.glCopyPixels(1, 0, 2, 2, gl.GL_DEPTH)
+        gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.0)
+        found["depth_copied"] = gl.glReadPixels(0, 0, 4, 4, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_SHORT)
+        found["errors"] = errors(gl)
+        return found
+
+    return run
+
+
+register("stencil_depth_images", _stencil_and_depth_images(False))
+register("stencil_depth_images-transfer", _stencil_and_depth_images(True), mesa_divergence=(
+    "Mesa 22.3 (llvmpipe) copies stencil indices and depths with glCopyPixels without the index "
+    "shift and offset or the depth scale; GL 2.1 section 4.3.3 applies them as glDrawPixels does"))
