@@ -792,3 +792,39 @@ def _array_element_in_list(gl: GLModule) -> Any:
 add_scene("queries-in-display-list", _query_in_list)
 add_scene("buffers-in-display-list", _buffers_in_list)
 add_scene("arrays-pixels-array-element-in-list", _array_element_in_list, width=SIZE, height=SIZE)
+
+
+SECONDARY = np.array([[0, 0, 0], [128, 0, 0], [0, 128, 255], [64, 64, 64]], np.uint8)
+
+
+def _secondary_per_vertex(source: str, shade: str) -> SceneFunction:
+    """GL_COLOR_SUM with lighting off adds each vertex's secondary color, interpolated (or the
+    provoking vertex's), given between glBegin/glEnd or by the secondary color array."""
+
+    def run(gl: GLModule) -> Any:
+        _window_projection(gl)
+        gl.glShadeModel(getattr(gl, shade))
+        gl.glEnable(gl.GL_COLOR_SUM)
+        gl.glColor3f(0.0, 0.25, 0.0)
+        corners = np.array([[0, 0], [8, 0], [8, 8], [0, 8]], np.float32)
+        if source == "immediate":
+            gl.glBegin(gl.GL_QUADS)
+            for corner, secondary in zip(corners, SECONDARY):
+                gl.glSecondaryColor3ubv(secondary)
+                gl.glVertex2fv(corner)
+            gl.glEnd()
+        else:
+            gl.glVertexPointer(2, gl.GL_FLOAT, 0, corners)
+            gl.glSecondaryColorPointer(3, gl.GL_UNSIGNED_BYTE, 0, SECONDARY)
+            gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+            gl.glEnableClientState(gl.GL_SECONDARY_COLOR_ARRAY)
+            gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+        return {"pixels": _pixels(gl), "current": current_attributes(gl), "errors": errors(gl)}
+
+    return run
+
+
+for _source in ("immediate", "array"):
+    for _shade in ("GL_SMOOTH", "GL_FLAT"):
+        add_scene(f"arrays-pixels-secondary-{_source}-{_shade[3:].lower()}",
+                  _secondary_per_vertex(_source, _shade), width=SIZE, height=SIZE)

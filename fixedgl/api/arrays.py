@@ -197,6 +197,10 @@ def array_batch(ctx: Context, mode: int, indices: np.ndarray) -> VertexBatch:
         return filled
 
     texcoord = arrays.texcoords[0]  # the pipeline draws with unit 0's coordinates
+    secondary = None
+    if arrays.secondary_color.readable:
+        secondary = np.ones((count, 4))
+        secondary[:, :3] = arrays.secondary_color.read(indices)[:, :3]
     edge = (arrays.edge_flag.read(indices)[:, 0] != 0 if arrays.edge_flag.readable
             else np.full(count, current.edge_flag))
     return VertexBatch(
@@ -208,6 +212,7 @@ def array_batch(ctx: Context, mode: int, indices: np.ndarray) -> VertexBatch:
         texcoords=attribute(texcoord, (0.0, 0.0, 0.0, 1.0), 4) if texcoord.enabled
         else attribute(texcoord, current.texture_coords, 4),
         edge_flags=edge,
+        secondary_colors=secondary,
     )
 
 
@@ -228,7 +233,9 @@ def _draw(ctx: Context, mode: int, indices: np.ndarray, first: int | None = None
         if compiling.mode == gl.GL_COMPILE:
             return
     else:
-        batch.source = reuse.array_source(ctx, indices, first)  # None: too small to be worth checking
+        # None: too small to be worth checking, or it reads the secondary color array (which
+        # the reuse check does not look at).
+        batch.source = None if batch.secondary_colors is not None else reuse.array_source(ctx, indices, first)
     draw_batch(ctx, batch)
 
 
@@ -351,6 +358,8 @@ def replay_element(ctx: Context, changes: dict[str, Any], color: tuple[float, ..
     """An array element as a display list captured it at compile time."""
     if changes:
         ctx.current = ctx.current._replace(**changes)
+        if "secondary_color" in changes and ctx.immediate is not None:
+            ctx.immediate.secondary_varies = True
     if color is not None:
         ctx.set_current_color(color)  # type: ignore[arg-type]
     if position is not None and ctx.immediate is not None:

@@ -76,8 +76,11 @@ def _variants(prefix: str, sizes: tuple[int, ...], kinds: tuple[str, ...], norma
 
 
 def _store_secondary_color(ctx: Context, rgb: tuple[float, ...]) -> None:
-    """The secondary color's alpha is always 1 (GL 2.1 section 2.7)."""
+    """The secondary color's alpha is always 1 (GL 2.1 section 2.7). Inside glBegin/glEnd the
+    primitive then carries a secondary color per vertex."""
     ctx.current = ctx.current._replace(secondary_color=(*rgb, 1.0))
+    if ctx.immediate is not None:
+        ctx.immediate.secondary_varies = True
 
 
 def _store_fog_coord(ctx: Context, coord: tuple[float, ...]) -> None:

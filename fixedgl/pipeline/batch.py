@@ -20,6 +20,10 @@ class VertexBatch:
     ``runs`` lists (mode, first vertex, vertex count) when the batch holds several consecutive
     polygon primitives of a display list drawn as one (empty: one primitive of ``mode``).
 
+    ``secondary_colors``: (N, 4) per-vertex secondary colors (glSecondaryColor between glBegin and
+    glEnd, or the secondary color array), which GL_COLOR_SUM adds when lighting is off; None: the
+    current secondary color for every vertex.
+
     ``static``: the batch is immutable geometry (recorded in a display list), so its lit colors
     can be reused while the state they depend on is unchanged (:mod:`fixedgl.pipeline.reuse`);
     ``source``: for a draw from client arrays, what :mod:`fixedgl.pipeline.reuse` needs to check
@@ -34,6 +38,7 @@ class VertexBatch:
     edge_flags: np.ndarray  # (N,) bool
     material_runs: list[tuple[int, MaterialState, MaterialState]] = field(default_factory=list)
     runs: tuple[tuple[int, int, int], ...] = ()
+    secondary_colors: np.ndarray | None = None
     static: bool = False
     source: Any = None
 
@@ -42,8 +47,10 @@ class VertexBatch:
 
     def freeze(self) -> VertexBatch:
         """Mark the batch static (immutable geometry) and its arrays read-only."""
-        for values in (self.positions, self.normals, self.colors, self.texcoords, self.edge_flags):
-            values.flags.writeable = False
+        for values in (self.positions, self.normals, self.colors, self.texcoords, self.edge_flags,
+                       self.secondary_colors):
+            if values is not None:
+                values.flags.writeable = False
         self.static = True
         return self
 
@@ -57,6 +64,7 @@ class ImmediateBatch:
         self.positions: list[tuple[float, float, float, float]] = []
         self.attributes: list[CurrentState] = []
         self.material_runs: list[tuple[int, MaterialState, MaterialState]] = []
+        self.secondary_varies = False  # glSecondaryColor was called inside the primitive
 
     def add_vertex(self, position: tuple[float, float, float, float], current: CurrentState) -> None:
         self.positions.append(position)
@@ -83,6 +91,8 @@ class ImmediateBatch:
             texcoords=np.array([a.texture_coords for a in attributes], dtype=np.float64).reshape(count, 4),
             edge_flags=np.array([a.edge_flag for a in attributes], dtype=bool).reshape(count),
             material_runs=[r for r in runs if r[0] < count],
+            secondary_colors=np.array([a.secondary_color for a in attributes],
+                                      dtype=np.float64).reshape(count, 4) if self.secondary_varies else None,
         )
 
 

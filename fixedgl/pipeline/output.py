@@ -131,11 +131,12 @@ def _from_vertices(ctx: Context, verts: Vertices, corners: np.ndarray, source: n
         colored = np.repeat(provoking[:, None], corners.shape[1], axis=1)
     else:
         colored = corners
-    separate = ctx.enabled[gl.GL_LIGHTING] and ctx.lighting.model.separate_specular
+    lit_separately = ctx.enabled[gl.GL_LIGHTING] and ctx.lighting.model.separate_specular
+    separate = verts.secondary_varies or lit_separately
 
     def face(primary_column: int) -> tuple[np.ndarray, np.ndarray]:
         primary = verts.colors[colored, primary_column]
-        # Without separate specular the secondary color is one constant for the whole batch.
+        # Without separate specular or per-vertex secondary colors, it is one for the whole batch.
         secondary = (verts.colors[colored, primary_column + 1] if separate
                      else np.broadcast_to(verts.colors[0, 1], primary.shape))
         return primary, secondary

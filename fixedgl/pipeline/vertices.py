@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fixedgl import constants as gl
 from fixedgl.context import Context
 from fixedgl.lighting import light_eye_space
 from fixedgl.lighting.eye_space import eye_positions
@@ -45,6 +46,7 @@ class Vertices:
     colors: np.ndarray  # (N, 4, 4) float32
     texcoords: np.ndarray  # (N, 4)
     outcodes: np.ndarray  # (N,) bit p set: outside plane p
+    secondary_varies: bool = False  # per-vertex secondary colors (else one for the whole batch)
 
     def rows(self, index: np.ndarray) -> np.ndarray:
         """Attribute rows of the vertices ``index`` (any shape), for clipping."""
@@ -94,6 +96,8 @@ def light_batch(ctx: Context, batch: VertexBatch, eye: np.ndarray, precision: st
         colors[part, 0], colors[part, 1] = lit.primary, lit.secondary
         colors[part, 2] = lit.primary if lit.back_primary is None else lit.back_primary
         colors[part, 3] = lit.secondary if lit.back_secondary is None else lit.back_secondary
+    if batch.secondary_colors is not None and not ctx.enabled[gl.GL_LIGHTING]:
+        colors[:, 1] = colors[:, 3] = np.clip(batch.secondary_colors, 0.0, 1.0)  # per-vertex ones
     return colors
 
 
@@ -117,4 +121,5 @@ def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndar
     # every primitive using it is dropped (as Mesa drops NaN vertices).
     unusable = ~np.all(np.isfinite(clip), axis=1) | ((outcodes == 0) & (clip[:, 3] == 0))
     outcodes[unusable] = UNUSABLE
-    return Vertices(clip, eye, window_coordinates(ctx, clip), colors, texcoords, outcodes)
+    secondary_varies = batch.secondary_colors is not None and not ctx.enabled[gl.GL_LIGHTING]
+    return Vertices(clip, eye, window_coordinates(ctx, clip), colors, texcoords, outcodes, secondary_varies)
