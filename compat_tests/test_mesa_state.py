@@ -20,6 +20,9 @@ FIXEDGL_OPEN_BUGS: dict[str, str] = {
     "texture_state-error-glActiveTexture-unit8": (
         "Mesa accepts GL_TEXTURE8..GL_TEXTURE191 (GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, units with "
         "bindings only); fixedgl has the 8 fixed-function units and gives GL_INVALID_ENUM"),
+    "texture_state-images_int32": (
+        "glGetTexImage as GL_INT/GL_UNSIGNED_INT of textures other than RGBA8 (or as luminance): Mesa "
+        "converts through float32 with conversions fixedgl only approximates (last-bits differences)"),
 }
 
 

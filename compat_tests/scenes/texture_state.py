@@ -10,6 +10,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
+
 from compat_tests.mesa import GLModule, SceneFunction, add_scene
 from compat_tests.scenes.common import errors, get
 
@@ -499,3 +501,180 @@ LEVEL_ERRORS: dict[str, Call] = {
 add_scene("texture_state-image_errors", lambda gl: {
     name: [call(gl), errors(gl), level_state(gl, "GL_TEXTURE_2D"), level_state(gl, "GL_PROXY_TEXTURE_2D")][1:]
     for name, call in LEVEL_ERRORS.items()})
+
+
+# --- texture images: 1D, 3D, sub-images, copies, read-back ---------------------------------------
+
+PIXELS = [10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160,
+          170, 180, 190, 200, 210, 220, 230, 240, 250, 5, 15, 25, 35, 45, 55, 65]  # 8 RGBA ubyte groups
+READ_FORMATS = ("GL_RGBA", "GL_RGB", "GL_BGRA", "GL_BGR", "GL_RED", "GL_GREEN", "GL_BLUE", "GL_ALPHA",
+                "GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
+READ_TYPES = ("GL_UNSIGNED_BYTE", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_SHORT", "GL_FLOAT")
+WIDE_TYPES = ("GL_UNSIGNED_INT", "GL_INT")  # exact for RGBA8 textures; see texture_state-images_int32
+
+
+def _pixels(gl: GLModule, count: int = 8) -> Any:
+    """``count`` RGBA groups of GL_UNSIGNED_BYTE, as a numpy array (as PyOpenGL users pass them)."""
+    return np.array(PIXELS[:count * 4], dtype=np.uint8)
+
+
+def read_back(gl: GLModule, target: str, level: int = 0, wide: bool = False,
+              formats: tuple[str, ...] = READ_FORMATS) -> dict[str, Any]:
+    """The image through every format and type glGetTexImage takes (``wide``: with the 32-bit
+    integer types)."""
+    out = {}
+    for f in formats:
+        for t in READ_TYPES + WIDE_TYPES * wide:
+            data = gl.glGetTexImage(_e(gl, target), level, _e(gl, f), _e(gl, t), outputType=None)
+            out[f"{f}-{t}"] = data
+    out["bytes"] = list(gl.glGetTexImage(_e(gl, target), level, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))
+    return out
+
+
+def images_1d_3d(gl: GLModule) -> Any:
+    out: dict[str, Any] = {}
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 8, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl))
+    out["1d_rgba8_wide"] = read_back(gl, "GL_TEXTURE_1D", wide=True, formats=READ_FORMATS[:8])
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 1, gl.GL_RGB4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl, 4))
+    out["1d"] = {"errors": errors(gl), "level0": level_state(gl, "GL_TEXTURE_1D"),
+                 "level1": level_state(gl, "GL_TEXTURE_1D", 1), "image": read_back(gl, "GL_TEXTURE_1D"),
+                 "image1": read_back(gl, "GL_TEXTURE_1D", 1)}
+    gl.glTexSubImage1D(gl.GL_TEXTURE_1D, 0, 5, 3, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _pixels(gl, 3))
+    out["1d_sub"] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_1D")}
+    gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_LUMINANCE_ALPHA, 2, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    _pixels(gl))
+    out["3d"] = {"errors": errors(gl), "level": level_state(gl, "GL_TEXTURE_3D"),
+                 "image": read_back(gl, "GL_TEXTURE_3D")}
+    gl.glTexSubImage3D(gl.GL_TEXTURE_3D, 0, 1, 0, 1, 1, 2, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl, 2))
+    out["3d_sub"] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_3D")}
+    gl.glTexImage3D(gl.GL_PROXY_TEXTURE_3D, 0, gl.GL_RGBA, 4096, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    None)
+    out["3d_proxy_too_large"] = {"errors": errors(gl), "level": level_state(gl, "GL_PROXY_TEXTURE_3D")}
+    gl.glTexImage3D(gl.GL_PROXY_TEXTURE_3D, 0, gl.GL_RGBA, 2048, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    None)
+    out["3d_proxy"] = {"errors": errors(gl), "level": level_state(gl, "GL_PROXY_TEXTURE_3D")}
+    gl.glTexImage1D(gl.GL_PROXY_TEXTURE_1D, 0, gl.GL_ALPHA8, 6, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+    out["1d_proxy"] = {"errors": errors(gl), "level": level_state(gl, "GL_PROXY_TEXTURE_1D")}
+    return out
+
+
+add_scene("texture_state-images_1d_3d", images_1d_3d)
+
+
+def images_2d(gl: GLModule) -> Any:
+    out: dict[str, Any] = {}
+    for internal in ("GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_INTENSITY", "GL_ALPHA",
+                     "GL_RGBA4", "GL_RGB5_A1", "GL_R3_G3_B2", "GL_RGBA16"):
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, _e(gl, internal), 4, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        _pixels(gl))
+        out[internal] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_2D")}
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 1, 2, 1, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, _pixels(gl, 1))
+    out["sub"] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_2D")}
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, 2)
+    gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_Y, 0, gl.GL_RGB, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    _pixels(gl, 4))
+    gl.glTexSubImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_Y, 0, 0, 1, 1, 1, gl.GL_RGBA, gl.GL_FLOAT,
+                       (0.5, 0.25, 1.0, 1.0))
+    out["cube_face"] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_CUBE_MAP_POSITIVE_Y")}
+    return out
+
+
+add_scene("texture_state-images_2d", images_2d)
+
+
+def _draw_framebuffer(gl: GLModule) -> None:
+    """A framebuffer with four different quadrants (scissored clears)."""
+    gl.glClearColor(0.2, 0.4, 0.6, 0.8)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    quadrants = ((0, 0, (1.0, 0.0, 0.0, 1.0)), (2, 0, (0.0, 1.0, 0.0, 0.5)), (0, 2, (0.0, 0.0, 1.0, 0.25)))
+    for x, y, rgba in quadrants:
+        gl.glScissor(x, y, 2, 2)
+        gl.glClearColor(*rgba)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+
+
+def copies(gl: GLModule) -> Any:
+    _draw_framebuffer(gl)
+    out: dict[str, Any] = {}
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 1, 1, 3, 2, 0)
+    out["2d"] = {"errors": errors(gl), "level": level_state(gl, "GL_TEXTURE_2D"),
+                 "image": read_back(gl, "GL_TEXTURE_2D")}
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 0, 2, 2, 2, 2)
+    out["2d_sub"] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_2D")}
+    gl.glCopyTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_LUMINANCE, 0, 2, 4, 0)
+    out["1d"] = {"errors": errors(gl), "level": level_state(gl, "GL_TEXTURE_1D"),
+                 "image": read_back(gl, "GL_TEXTURE_1D")}
+    gl.glCopyTexSubImage1D(gl.GL_TEXTURE_1D, 0, 1, 2, 0, 2)
+    out["1d_sub"] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_1D")}
+    gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 2, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl))
+    gl.glCopyTexSubImage3D(gl.GL_TEXTURE_3D, 0, 0, 0, 1, 1, 1, 2, 2)
+    out["3d_sub"] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_3D")}
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_CUBE_MAP_NEGATIVE_X, 0, gl.GL_RGB, 0, 0, 2, 2, 0)
+    out["cube"] = {"errors": errors(gl), "level": level_state(gl, "GL_TEXTURE_CUBE_MAP_NEGATIVE_X")}
+    return out
+
+
+add_scene("texture_state-copies", copies)
+
+IMAGE_ERRORS: dict[str, Call] = {
+    "teximage1d_bad_target": lambda gl: gl.glTexImage1D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 0, gl.GL_RGBA,
+                                                         gl.GL_UNSIGNED_BYTE, None),
+    "teximage3d_level12": lambda gl: gl.glTexImage3D(gl.GL_TEXTURE_3D, 12, gl.GL_RGBA, 1, 1, 1, 0, gl.GL_RGBA,
+                                                      gl.GL_UNSIGNED_BYTE, None),
+    "teximage3d_too_large": lambda gl: gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 4096, 1, 1, 0,
+                                                        gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None),
+    "teximage3d_negative_depth": lambda gl: gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 1, 1, -1, 0,
+                                                             gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None),
+    "teximage2d_bitmap_type": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA,
+                                                          gl.GL_BITMAP, None),
+    "subimage_no_level": lambda gl: gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 3, 0, 0, 1, 1, gl.GL_RGBA,
+                                                        gl.GL_UNSIGNED_BYTE, (1, 2, 3, 4)),
+    "subimage_outside": lambda gl: gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 3, 0, 2, 1, gl.GL_RGBA,
+                                                       gl.GL_UNSIGNED_BYTE, (1, 2, 3, 4, 5, 6, 7, 8)),
+    "subimage_negative_offset": lambda gl: gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, -1, 0, 1, 1, gl.GL_RGBA,
+                                                               gl.GL_UNSIGNED_BYTE, (1, 2, 3, 4)),
+    "subimage_proxy": lambda gl: gl.glTexSubImage2D(gl.GL_PROXY_TEXTURE_2D, 0, 0, 0, 1, 1, gl.GL_RGBA,
+                                                     gl.GL_UNSIGNED_BYTE, (1, 2, 3, 4)),
+    "subimage1d_outside": lambda gl: gl.glTexSubImage1D(gl.GL_TEXTURE_1D, 0, 0, 1, gl.GL_RGBA,
+                                                         gl.GL_UNSIGNED_BYTE, (1, 2, 3, 4)),
+    "copy_bad_target": lambda gl: gl.glCopyTexImage2D(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_RGBA, 0, 0, 2, 2, 0),
+    "copy_bad_internal": lambda gl: gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, 7, 0, 0, 2, 2, 0),
+    "copy_border2": lambda gl: gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 0, 0, 2, 2, 2),
+    "copy_sub_no_level": lambda gl: gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 2, 0, 0, 0, 0, 1, 1),
+    "copy_sub_outside": lambda gl: gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 3, 1, 0, 0, 2, 1),
+    "copy_sub3d_slice": lambda gl: gl.glCopyTexSubImage3D(gl.GL_TEXTURE_3D, 0, 0, 0, 2, 0, 0, 1, 1),
+    "getteximage_cube": lambda gl: gl.glGetTexImage(gl.GL_TEXTURE_CUBE_MAP, 0, gl.GL_RGBA, gl.GL_FLOAT),
+    "getteximage_proxy": lambda gl: gl.glGetTexImage(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_FLOAT),
+    "getteximage_level": lambda gl: gl.glGetTexImage(gl.GL_TEXTURE_2D, 15, gl.GL_RGBA, gl.GL_FLOAT),
+    "getteximage_depth": lambda gl: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT),
+}
+
+
+def image_errors(gl: GLModule) -> Any:
+    out = {}
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl, 4))
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl, 1))
+    gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 1, 1, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    _pixels(gl, 2))
+    for name, call in IMAGE_ERRORS.items():
+        call(gl)
+        out[name] = {"errors": errors(gl), "2d": level_state(gl, "GL_TEXTURE_2D"),
+                     "image": list(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))}
+    return out
+
+
+add_scene("texture_state-image_call_errors", image_errors)
+
+
+def images_int32(gl: GLModule) -> Any:
+    """Luminance reads and non-RGBA8 textures as 32-bit integers (Mesa converts through float32)."""
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGB4, 8, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl))
+    rgb4 = read_back(gl, "GL_TEXTURE_1D", wide=True)
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 8, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl))
+    luminance = read_back(gl, "GL_TEXTURE_1D", wide=True, formats=("GL_LUMINANCE", "GL_LUMINANCE_ALPHA"))
+    return {"rgb4": rgb4, "luminance": luminance}
+
+
+add_scene("texture_state-images_int32", images_int32)

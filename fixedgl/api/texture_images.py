@@ -1,39 +1,92 @@
-"""Texture images: glTexImage2D (2D, cube-map faces, proxies), glTexSubImage2D,
-glGetTexLevelParameter{iv,fv}.
+"""Texture images (GL 2.1 sections 3.8.1-3.8.6, 6.1.4): glTexImage{1,2,3}D (with the cube-map
+faces and the proxy targets), glTexSubImage{1,2,3}D, glCopyTexImage{1,2}D, glCopyTexSubImage{1,2,3}D,
+glGetTexImage, glGetTexLevelParameter{iv,fv}.
 
-Images are stored with 8-bit components (texels of :class:`fixedgl.raster.textures.TextureImage`);
-a border is stripped, as Mesa does. A proxy target validates and records the image's size and
-format without texels, or a cleared image when it is too large.
+An image is stored as RGBA float32 texels (depth, height, width, 4) for 3D textures and (height,
+width, 4) otherwise (a 1D image is one row), rounded to the bits of each component that Mesa
+llvmpipe's format for the internal format stores. A border is stripped, as Mesa does; a proxy
+target records the size and format only (with its border), or a cleared image when the texture
+would be too large (no error, as GL specifies). Checks are made in Mesa's order (teximage.c):
+target, level, border, sizes, format and type, internal format, then the dimensions.
+3D client data is read with the default image height and skip (consecutive images).
 """
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 
 from fixedgl import constants as gl
 from fixedgl import convert
+from fixedgl.api.framebuffer import framebuffer_of
 from fixedgl.api.textures import bound_texture
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum, invalid_operation, invalid_value
 from fixedgl.raster import pixels as transfer
-from fixedgl.raster.state import MAX_3D_TEXTURE_LEVELS, MAX_TEXTURE_LEVELS, MAX_TEXTURE_SIZE
+from fixedgl.raster.state import (
+    MAX_3D_TEXTURE_LEVELS,
+    MAX_3D_TEXTURE_SIZE,
+    MAX_TEXTURE_LEVELS,
+    MAX_TEXTURE_SIZE,
+)
 from fixedgl.raster.textures import (
     BASE_FORMATS,
     CUBE_MAP_FACES,
     TextureImage,
+    TextureObject,
+    format_bits,
     generate_mipmaps,
+    texel_bits,
     to_internal,
+    widen_to_byte,
 )
 
-TEXIMAGE_2D_TARGETS = (gl.GL_TEXTURE_2D, gl.GL_PROXY_TEXTURE_2D, gl.GL_PROXY_TEXTURE_CUBE_MAP,
-                       *CUBE_MAP_FACES)
+__all__ = [
+    "glCopyTexImage1D", "glCopyTexImage2D", "glCopyTexSubImage1D", "glCopyTexSubImage2D",
+    "glCopyTexSubImage3D", "glGetTexImage", "glGetTexLevelParameterfv", "glGetTexLevelParameteriv",
+    "glTexImage1D", "glTexImage2D", "glTexImage3D", "glTexSubImage1D", "glTexSubImage2D", "glTexSubImage3D",
+]
+
+PROXY_TARGETS = (gl.GL_PROXY_TEXTURE_1D, gl.GL_PROXY_TEXTURE_2D, gl.GL_PROXY_TEXTURE_3D,
+                 gl.GL_PROXY_TEXTURE_CUBE_MAP)
 EMPTY_TEXELS = np.zeros((0, 0, 4), dtype=np.float32)  # a proxy's image has a size, no texels
 
-__all__ = ["glGetTexLevelParameterfv", "glGetTexLevelParameteriv", "glTexImage2D", "glTexSubImage2D"]
+
+@dataclass(frozen=True)
+class Dimensionality:
+    """What glTex*Image{1,2,3}D accept: the targets (image targets and proxies) and the limits."""
+
+    dims: int
+    targets: tuple[int, ...]
+    max_size: int
+    levels: int
+
+
+DIMS = {
+    1: Dimensionality(1, (gl.GL_TEXTURE_1D, gl.GL_PROXY_TEXTURE_1D), MAX_TEXTURE_SIZE,
+                      MAX_TEXTURE_LEVELS),
+    2: Dimensionality(2, (gl.GL_TEXTURE_2D, gl.GL_PROXY_TEXTURE_2D, *CUBE_MAP_FACES,
+                          gl.GL_PROXY_TEXTURE_CUBE_MAP), MAX_TEXTURE_SIZE, MAX_TEXTURE_LEVELS),
+    3: Dimensionality(3, (gl.GL_TEXTURE_3D, gl.GL_PROXY_TEXTURE_3D), MAX_3D_TEXTURE_SIZE,
+                      MAX_3D_TEXTURE_LEVELS),
+}
+
+
+def _is_cube(target: int) -> bool:
+    return target in CUBE_MAP_FACES or target == gl.GL_PROXY_TEXTURE_CUBE_MAP
+
+
+def _object_target(target: int) -> int:
+    """The texture object target an image target belongs to (a face: GL_TEXTURE_CUBE_MAP)."""
+    return gl.GL_TEXTURE_CUBE_MAP if target in CUBE_MAP_FACES else int(target)
+
+
+def _levels_for(target: int) -> int:
+    three_d = target in (gl.GL_TEXTURE_3D, gl.GL_PROXY_TEXTURE_3D)
+    return MAX_3D_TEXTURE_LEVELS if three_d else MAX_TEXTURE_LEVELS
 
 
 def _check_pixel_format(call: str, format: int, type: int) -> None:
@@ -43,79 +96,362 @@ def _check_pixel_format(call: str, format: int, type: int) -> None:
         raise invalid_enum(f"{call}: {type!r} is not a supported pixel type")
 
 
-def _check_level(call: str, level: int) -> None:
-    if not 0 <= level < MAX_TEXTURE_LEVELS:
-        raise invalid_value(f"{call}: level {level} is outside 0..{MAX_TEXTURE_LEVELS - 1}")
+def _check_level(call: str, level: int, levels: int = MAX_TEXTURE_LEVELS) -> None:
+    if not 0 <= level < levels:
+        raise invalid_value(f"{call}: level {level} is outside 0..{levels - 1}")
+
+
+def _check_internal_format(call: str, internal: int) -> int:
+    base_format = BASE_FORMATS.get(internal)
+    if base_format is None:
+        raise invalid_value(f"{call}: {internal!r} is not a color internal format")
+    return base_format
+
+
+def _legal_size(kind: Dimensionality, target: int, level: int, sizes: tuple[int, ...], border: int) -> bool:
+    """Whether the sizes (with border) fit at ``level`` (Mesa's _mesa_legal_texture_dimensions)."""
+    limit = (kind.max_size >> level) + 2 * border
+    if not all(2 * border <= size <= limit for size in sizes):
+        return False
+    return not _is_cube(target) or sizes[0] == sizes[1]
+
+
+def _store(ctx: Context, target: int, level: int, image: TextureImage) -> TextureObject:
+    texture = bound_texture(ctx, _object_target(target))
+    texture.images(target)[level] = image
+    if level == 0 and texture.params.generate_mipmap and target in (gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D) \
+            and image.width and image.height:
+        generate_mipmaps(texture)
+    return texture
+
+
+def _unpack(ctx: Context, call: str, pixels: Any, sizes: tuple[int, ...], format: int,
+            type: int) -> np.ndarray:
+    """Client data as RGBA, (depth, height, width, 4) for 3D images, else (height, width, 4)."""
+    width, height, depth = (*sizes, 1, 1)[:3]
+    rgba = transfer.unpack(call, pixels, width, height * depth, format, type, ctx.pixel_store)
+    return rgba.reshape(depth, height, width, 4) if len(sizes) == 3 else rgba
+
+
+def _strip_border(rgba: np.ndarray, dims: int) -> np.ndarray:
+    """The image inside its one-texel border (a 1D image is one row)."""
+    if dims == 1:
+        return rgba[:, 1:-1]
+    return rgba[1:-1, 1:-1, 1:-1] if dims == 3 else rgba[1:-1, 1:-1]
+
+
+def _tex_image(ctx: Context, kind: Dimensionality, call: str, target: int, level: Any, internalformat: Any,
+               sizes: tuple[Any, ...], border: Any, format: int, type: int, pixels: Any) -> None:
+    if target not in kind.targets:
+        raise invalid_enum(f"{call}: {target!r} is not a {kind.dims}D texture image target")
+    level, internal, border = (convert.integer(call, v) for v in (level, internalformat, border))
+    sizes = tuple(convert.integer(call, v) for v in sizes)
+    _check_level(call, level, MAX_TEXTURE_LEVELS)
+    if border not in (0, 1):
+        raise invalid_value(f"{call}: border {border} is not 0 or 1")
+    if any(size < 0 for size in sizes):
+        raise invalid_value(f"{call}: negative size {sizes}")
+    _check_pixel_format(call, format, type)
+    base_format = _check_internal_format(call, internal)
+    legal = level < kind.levels and _legal_size(kind, target, level, sizes, border)
+    width, height, depth = (*sizes, 1, 1)[:3]
+    if target in PROXY_TARGETS:
+        proxy = TextureImage(width, height, internal, base_format, EMPTY_TEXELS, border, depth) if legal \
+            else TextureImage(0, 0, 0, gl.GL_RGBA, EMPTY_TEXELS)
+        ctx.textures.proxies[(int(target), level)] = proxy
+        return
+    if not legal:
+        raise invalid_value(f"{call}: size {sizes} is not a legal size at level {level}")
+    rgba = _unpack(ctx, call, pixels, sizes, format, type)
+    if border:
+        rgba = _strip_border(rgba, kind.dims)
+    stored = [max(size - 2 * border, 0) for size in sizes] + [1, 1]
+    _store(ctx, target, level, TextureImage(stored[0], stored[1], internal, base_format,
+                                            to_internal(rgba, base_format, internal), 0, stored[2]))
+
+
+@entry_point()
+def glTexImage1D(ctx: Context, target: int, level: int, internalformat: int, width: int, border: int,
+                 format: int, type: int, pixels: Any = None) -> None:
+    """Specify a level of the 1D texture of the active unit (GL_PROXY_TEXTURE_1D: check only)."""
+    _tex_image(ctx, DIMS[1], "glTexImage1D", target, level, internalformat, (width,), border, format, type,
+               pixels)
 
 
 @entry_point()
 def glTexImage2D(ctx: Context, target: int, level: int, internalformat: int, width: int, height: int,
                  border: int, format: int, type: int, pixels: Any = None) -> None:
-    """Specify level ``level`` of the 2D texture or of a cube-map face of the active unit; a proxy
-    target (GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_CUBE_MAP) records the size and format only, or a
-    cleared image when the texture would be too large (no error, as GL specifies). Checks in
-    Mesa's order (teximage.c): target, level, border, sizes, format and type, internal format,
-    then the dimensions."""
-    call = "glTexImage2D"
-    if target not in TEXIMAGE_2D_TARGETS:
-        raise invalid_enum(f"{call}: {target!r} is not a 2D texture image target")
-    level, internal, width, height, border = (
-        convert.integer(call, v) for v in (level, internalformat, width, height, border))
-    _check_level(call, level)
-    if border not in (0, 1):
-        raise invalid_value(f"{call}: border {border} is not 0 or 1")
-    if width < 0 or height < 0:
-        raise invalid_value(f"{call}: negative size {width} x {height}")
-    _check_pixel_format(call, format, type)
-    base_format = BASE_FORMATS.get(internal)
-    if base_format is None:
-        raise invalid_value(f"{call}: {internalformat!r} is not a color internal format")
-    limit = (MAX_TEXTURE_SIZE >> level) + 2 * border
-    cube = target in CUBE_MAP_FACES or target == gl.GL_PROXY_TEXTURE_CUBE_MAP
-    legal = 2 * border <= width <= limit and 2 * border <= height <= limit and (not cube or width == height)
-    stored_size = (max(width - 2 * border, 0), max(height - 2 * border, 0))
-    if target in PROXY_TARGETS:
-        image = TextureImage(width, height, internal, base_format, EMPTY_TEXELS, border) if legal else None
-        ctx.textures.proxies[(int(target), level)] = image or TextureImage(0, 0, 0, gl.GL_RGBA, EMPTY_TEXELS)
-        return
-    if not legal:
-        raise invalid_value(f"{call}: size {width} x {height} is not a legal size at level {level}")
-    rgba = transfer.unpack(call, pixels, width, height, format, type, ctx.pixel_store)
-    if border:
-        rgba = rgba[1:-1, 1:-1]
-    width, height = stored_size
-    texture = bound_texture(ctx, gl.GL_TEXTURE_CUBE_MAP if cube else gl.GL_TEXTURE_2D)
-    texture.images(target)[level] = TextureImage(width, height, internal, base_format,
-                                                 to_internal(rgba, base_format))
-    if level == 0 and not cube and texture.params.generate_mipmap and width and height:
+    """Specify a level of the 2D texture or of a cube-map face of the active unit (a proxy target:
+    check only)."""
+    _tex_image(ctx, DIMS[2], "glTexImage2D", target, level, internalformat, (width, height), border,
+               format, type, pixels)
+
+
+@entry_point()
+def glTexImage3D(ctx: Context, target: int, level: int, internalformat: int, width: int, height: int,
+                 depth: int, border: int, format: int, type: int, pixels: Any = None) -> None:
+    """Specify a level of the 3D texture of the active unit (GL_PROXY_TEXTURE_3D: check only)."""
+    _tex_image(ctx, DIMS[3], "glTexImage3D", target, level, internalformat, (width, height, depth), border,
+               format, type, pixels)
+
+
+# --- sub-images ----------------------------------------------------------------------------------
+
+def _sub_image_target(ctx: Context, kind: Dimensionality, call: str, target: int, level: Any
+                      ) -> tuple[int, TextureImage, TextureObject]:
+    """The existing image a sub-image command replaces part of (proxies are not targets here)."""
+    if target not in kind.targets or target in PROXY_TARGETS:
+        raise invalid_enum(f"{call}: {target!r} is not a {kind.dims}D texture image target")
+    level = convert.integer(call, level)
+    _check_level(call, level, kind.levels)
+    texture = bound_texture(ctx, _object_target(target))
+    image = texture.images(target).get(level)
+    if image is None:
+        raise invalid_operation(f"{call}: level {level} has no image")
+    return level, image, texture
+
+
+def _check_region(call: str, image: TextureImage, offsets: tuple[int, ...], sizes: tuple[int, ...]) -> None:
+    extents = (image.width, image.height, image.depth)
+    for offset, size, extent in zip(offsets, sizes, extents):
+        if size < 0 or offset < 0 or offset + size > extent:
+            raise invalid_value(f"{call}: the region at {offsets} of size {sizes} is outside the "
+                                f"{extents[:len(sizes)]} image")
+
+
+def _replace_region(ctx: Context, target: int, level: int, texture: TextureObject, image: TextureImage,
+                    offsets: tuple[int, ...], rgba: np.ndarray) -> None:
+    """Write client RGBA (shaped like the image's texels) into the image at ``offsets`` (x, y, z)."""
+    texels = image.texels.copy()
+    x, y, z = (*offsets, 0, 0)[:3]
+    block = to_internal(rgba, image.base_format, image.internal_format)
+    if image.texels.ndim == 4:
+        texels[z:z + block.shape[0], y:y + block.shape[1], x:x + block.shape[2]] = block
+    else:
+        texels[y:y + block.shape[0], x:x + block.shape[1]] = block
+    texture.images(target)[level] = replace(image, texels=texels)
+    if level == 0 and texture.params.generate_mipmap and target in (gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D):
         generate_mipmaps(texture)
+
+
+def _tex_sub_image(ctx: Context, kind: Dimensionality, call: str, target: int, level: Any,
+                   offsets: tuple[Any, ...], sizes: tuple[Any, ...], format: int, type: int,
+                   pixels: Any) -> None:
+    offsets = tuple(convert.integer(call, v) for v in offsets)
+    sizes = tuple(convert.integer(call, v) for v in sizes)
+    level, image, texture = _sub_image_target(ctx, kind, call, target, level)
+    _check_region(call, image, offsets, sizes)
+    _check_pixel_format(call, format, type)
+    rgba = _unpack(ctx, call, pixels, sizes, format, type)
+    _replace_region(ctx, int(target), level, texture, image, offsets, rgba)
+
+
+@entry_point()
+def glTexSubImage1D(ctx: Context, target: int, level: int, xoffset: int, width: int, format: int, type: int,
+                    pixels: Any) -> None:
+    """Replace texels of an existing level of the 1D texture."""
+    _tex_sub_image(ctx, DIMS[1], "glTexSubImage1D", target, level, (xoffset,), (width,), format, type, pixels)
 
 
 @entry_point()
 def glTexSubImage2D(ctx: Context, target: int, level: int, xoffset: int, yoffset: int, width: int,
                     height: int, format: int, type: int, pixels: Any) -> None:
-    """Replace a rectangle of an existing level of the bound 2D texture."""
-    call = "glTexSubImage2D"
-    if target != gl.GL_TEXTURE_2D:
-        raise invalid_enum(f"{call}: {target!r} is not GL_TEXTURE_2D")
-    level, x, y, width, height = (convert.integer(call, v) for v in (level, xoffset, yoffset, width, height))
-    _check_level(call, level)
+    """Replace a rectangle of an existing level of the 2D texture or of a cube-map face."""
+    _tex_sub_image(ctx, DIMS[2], "glTexSubImage2D", target, level, (xoffset, yoffset), (width, height),
+                   format, type, pixels)
+
+
+@entry_point()
+def glTexSubImage3D(ctx: Context, target: int, level: int, xoffset: int, yoffset: int, zoffset: int,
+                    width: int, height: int, depth: int, format: int, type: int, pixels: Any) -> None:
+    """Replace a box of an existing level of the 3D texture."""
+    _tex_sub_image(ctx, DIMS[3], "glTexSubImage3D", target, level, (xoffset, yoffset, zoffset),
+                   (width, height, depth), format, type, pixels)
+
+
+# --- copies from the framebuffer -----------------------------------------------------------------
+
+def _framebuffer_rgba(ctx: Context, x: Any, y: Any, width: int, height: int, call: str) -> np.ndarray:
+    """The color buffer's (height, width) rectangle at (x, y) as RGBA floats (outside: zeros)."""
+    x, y = convert.integer(call, x), convert.integer(call, y)
+    return framebuffer_of(ctx).read_color(x, y, width, height).astype(np.float64) / 255.0
+
+
+def _copy_tex_image(ctx: Context, kind: Dimensionality, call: str, target: int, level: Any,
+                    internalformat: Any, x: Any, y: Any, sizes: tuple[Any, ...], border: Any) -> None:
+    if target not in kind.targets or target in PROXY_TARGETS:
+        raise invalid_enum(f"{call}: {target!r} is not a {kind.dims}D texture image target")
+    level, internal, border = (convert.integer(call, v) for v in (level, internalformat, border))
+    sizes = tuple(convert.integer(call, v) for v in sizes)
+    _check_level(call, level, kind.levels)
+    if border not in (0, 1):
+        raise invalid_value(f"{call}: border {border} is not 0 or 1")
+    if any(size < 0 for size in sizes):
+        raise invalid_value(f"{call}: negative size {sizes}")
+    base_format = BASE_FORMATS.get(internal)
+    if base_format is None:  # GL_INVALID_ENUM here, as Mesa's copytexture_error_check gives
+        raise invalid_enum(f"{call}: {internal!r} is not a color internal format")
+    if not _legal_size(kind, target, level, sizes, border):
+        raise invalid_value(f"{call}: size {sizes} is not a legal size at level {level}")
+    width, height = (*sizes, 1)[:2]
+    rgba = _framebuffer_rgba(ctx, x, y, width, height, call)
+    if border:
+        rgba = _strip_border(rgba, kind.dims)
+    stored = [max(size - 2 * border, 0) for size in sizes] + [1]
+    _store(ctx, target, level, TextureImage(stored[0], stored[1], internal, base_format,
+                                            to_internal(rgba, base_format, internal)))
+
+
+@entry_point()
+def glCopyTexImage1D(ctx: Context, target: int, level: int, internalformat: int, x: int, y: int, width: int,
+                     border: int) -> None:
+    """Specify a 1D texture level from a row of the color buffer."""
+    _copy_tex_image(ctx, DIMS[1], "glCopyTexImage1D", target, level, internalformat, x, y, (width,), border)
+
+
+@entry_point()
+def glCopyTexImage2D(ctx: Context, target: int, level: int, internalformat: int, x: int, y: int, width: int,
+                     height: int, border: int) -> None:
+    """Specify a 2D texture (or cube-map face) level from a rectangle of the color buffer."""
+    _copy_tex_image(ctx, DIMS[2], "glCopyTexImage2D", target, level, internalformat, x, y, (width, height),
+                    border)
+
+
+def _copy_tex_sub_image(ctx: Context, kind: Dimensionality, call: str, target: int, level: Any,
+                        offsets: tuple[Any, ...], x: Any, y: Any, sizes: tuple[Any, ...]) -> None:
+    offsets = tuple(convert.integer(call, v) for v in offsets)
+    sizes = tuple(convert.integer(call, v) for v in sizes)
+    level, image, texture = _sub_image_target(ctx, kind, call, target, level)
+    region = sizes + (1,) if kind.dims == 3 else sizes  # a 3D copy writes one slice
+    _check_region(call, image, offsets, region)
+    width, height = (*sizes, 1)[:2]
+    rgba = _framebuffer_rgba(ctx, x, y, width, height, call)
+    _replace_region(ctx, int(target), level, texture, image, offsets, rgba[None] if kind.dims == 3 else rgba)
+
+
+@entry_point()
+def glCopyTexSubImage1D(ctx: Context, target: int, level: int, xoffset: int, x: int, y: int,
+                        width: int) -> None:
+    _copy_tex_sub_image(ctx, DIMS[1], "glCopyTexSubImage1D", target, level, (xoffset,), x, y, (width,))
+
+
+@entry_point()
+def glCopyTexSubImage2D(ctx: Context, target: int, level: int, xoffset: int, yoffset: int, x: int, y: int,
+                        width: int, height: int) -> None:
+    _copy_tex_sub_image(ctx, DIMS[2], "glCopyTexSubImage2D", target, level, (xoffset, yoffset), x, y,
+                        (width, height))
+
+
+@entry_point()
+def glCopyTexSubImage3D(ctx: Context, target: int, level: int, xoffset: int, yoffset: int, zoffset: int,
+                        x: int, y: int, width: int, height: int) -> None:
+    """Replace part of slice ``zoffset`` of a 3D texture level with a rectangle of the color buffer."""
+    _copy_tex_sub_image(ctx, DIMS[3], "glCopyTexSubImage3D", target, level, (xoffset, yoffset, zoffset), x, y,
+                        (width, height))
+
+
+# --- reading images back -------------------------------------------------------------------------
+
+# The RGBA a texel of each base format reads back as (GL 2.1 Table 6.1): luminance and intensity
+# go to red only, the missing components are 0 (color) or 1 (alpha).
+_READ_BACK = {
+    gl.GL_ALPHA: ((), True), gl.GL_LUMINANCE: ((0,), False), gl.GL_LUMINANCE_ALPHA: ((0,), True),
+    gl.GL_INTENSITY: ((0,), False), gl.GL_RGB: ((0, 1, 2), False), gl.GL_RGBA: ((0, 1, 2), True),
+}
+
+
+RGBA8_FORMATS = frozenset({gl.GL_RGBA, gl.GL_RGBA8, 4})
+
+
+def _read_back(image: TextureImage) -> tuple[np.ndarray, np.ndarray]:
+    """The image's components in Table 6.1's arrangement, as Mesa reads them back: floats (float64
+    holding Mesa's values: exactly the unorm levels for RGBA8, so that 32-bit integer reads
+    replicate the bytes; the float32 conversion n * (1.0f / max) otherwise) and bytes (components
+    narrower than 8 bits widened by repeating their bits)."""
+    bits = texel_bits(image.internal_format, image.base_format)
+    levels = 2.0 ** bits - 1.0
+    stored = np.rint(image.texels.astype(np.float64) * levels).astype(np.int64)
+    if image.internal_format in RGBA8_FORMATS:
+        floats = stored / levels
+    else:
+        scale = np.float32(1.0) / levels.astype(np.float32)
+        floats = (stored.astype(np.float32) * scale).astype(np.float64)
+    as_bytes = np.rint(floats * 255.0).astype(np.int64)
+    for channel, b in enumerate(bits.tolist()):
+        if b < 8:
+            as_bytes[..., channel] = widen_to_byte(stored[..., channel], b)
+    colors, alpha = _READ_BACK[image.base_format]
+    rgba, rgba8 = np.zeros(floats.shape), np.zeros(floats.shape, dtype=np.int64)
+    for channel in colors:
+        rgba[..., channel], rgba8[..., channel] = floats[..., channel], as_bytes[..., channel]
+    rgba[..., 3], rgba8[..., 3] = (floats[..., 3], as_bytes[..., 3]) if alpha else (1.0, 255)
+    return rgba, rgba8
+
+
+def _pack(image: TextureImage, format: int, type: int) -> np.ndarray:
+    """The image as client components of ``format`` (luminance from red) and ``type``.
+
+    Mesa converts an 8-bit RGBA texture to integers exactly (32-bit integers replicate the byte);
+    any other texture, or a luminance format, goes through float32 RGBA, multiplied by the
+    integer range in float32 and rounded (so 1.0 becomes 2^32, which wraps to 0 as GL_UNSIGNED_INT
+    and to -2^31 as GL_INT)."""
+    rgba, rgba8 = _read_back(image)
+    names = transfer.FORMATS[format]
+    channels = [0 if name == "L" else transfer.CHANNEL[name] for name in names]
+    dtype = transfer.TYPES[type]
+    if type == gl.GL_UNSIGNED_BYTE:
+        return rgba8[..., channels].astype(np.uint8)
+    columns = rgba[..., channels]
+    if dtype.kind == "f" or (image.internal_format in RGBA8_FORMATS and "L" not in names):
+        return transfer.from_unit(columns, dtype)
+    bits = dtype.itemsize * 8 - (dtype.kind == "i")
+    scaled = columns.astype(np.float32) * np.float32(2.0**bits - 1.0)
+    return np.rint(scaled).astype(np.int64).astype(dtype)
+
+
+def glGetTexImage(target: int, level: int, format: int, type: int, array: Any = None,
+                  outputType: Any = bytes) -> Any:
+    """A texture level's image in PyOpenGL's conventions: an array shaped (width[, height[, depth]]
+    [, components]) (bytes for GL_UNSIGNED_BYTE unless ``outputType`` is not bytes), or written
+    into ``array``. An undefined level reads as an empty image."""
+    return _get_tex_image(target, level, format, type, array, outputType)
+
+
+@entry_point(listable=False)
+def _get_tex_image(ctx: Context, target: int, level: Any, format: int, type: int, array: Any,
+                   outputType: Any) -> Any:
+    call = "glGetTexImage"
+    if target not in (gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_3D, *CUBE_MAP_FACES):
+        raise invalid_enum(f"{call}: {target!r} is not a texture image target")
+    level = convert.integer(call, level)
+    _check_level(call, level, _levels_for(target))
+    if format == gl.GL_DEPTH_COMPONENT:
+        raise invalid_operation(f"{call}: the texture has no depth components")
     _check_pixel_format(call, format, type)
-    texture = bound_texture(ctx, gl.GL_TEXTURE_2D)
-    image = texture.levels.get(level)
+    image = bound_texture(ctx, _object_target(target)).images(target).get(level)
     if image is None:
-        raise invalid_operation(f"{call}: level {level} has no image")
-    if width < 0 or height < 0 or x < 0 or y < 0 or x + width > image.width or y + height > image.height:
-        raise invalid_value(f"{call}: the rectangle ({x}, {y}, {width}, {height}) is outside the "
-                            f"{image.width} x {image.height} image")
-    rgba = transfer.unpack(call, pixels, width, height, format, type, ctx.pixel_store)
-    texels = image.texels.copy()
-    texels[y:y + height, x:x + width] = to_internal(rgba, image.base_format)
-    texture.levels[level] = replace(image, texels=texels)
-    if level == 0 and texture.params.generate_mipmap:
-        generate_mipmaps(texture)
+        data = np.zeros((0, len(transfer.FORMATS[format])), dtype=transfer.TYPES[type])
+        dims: tuple[int, ...] = (0,)
+    else:
+        data = _pack(image, format, type)
+        # PyOpenGL asks for the width, the height unless 1D, the depth unless 2D (cube faces too).
+        dims = {gl.GL_TEXTURE_1D: (image.width,), gl.GL_TEXTURE_2D: (image.width, image.height)
+                }.get(target, (image.width, image.height, image.depth))
+    flat = np.ascontiguousarray(data).reshape(-1)
+    if array is not None:
+        out = np.asarray(array)
+        if out.size < flat.size:
+            raise ValueError(f"{call}: the array holds {out.size} values, {flat.size} needed")
+        out.reshape(-1)[:flat.size] = flat
+        return array
+    components = data.shape[-1]
+    result = flat.reshape(dims + ((components,) if components > 1 else ()))
+    if outputType is bytes and type == gl.GL_UNSIGNED_BYTE:
+        return result.tobytes()
+    return result
 
 
+_get_tex_image.__name__ = _get_tex_image.__qualname__ = "glGetTexImage"  # as errors name it
 
 
 # --- level parameters ----------------------------------------------------------------------------
@@ -129,29 +465,14 @@ _BASE_COMPONENTS = {
     gl.GL_LUMINANCE_ALPHA: (0, 0, 0, 1, 1, 0, 0), gl.GL_INTENSITY: (0, 0, 0, 0, 0, 1, 0),
     gl.GL_RGB: (1, 1, 1, 0, 0, 0, 0), gl.GL_RGBA: (1, 1, 1, 1, 0, 0, 0),
 }
-# Bits per component of the formats Mesa llvmpipe chooses, where they are not 8 for every component
-# (measured with glGetTexLevelParameteriv): (red, green, blue, alpha, luminance, intensity).
-_FORMAT_BITS: dict[int, tuple[int, ...]] = {
-    **{f: (16,) * 6 for f in (gl.GL_ALPHA12, gl.GL_ALPHA16, gl.GL_LUMINANCE12, gl.GL_LUMINANCE16,
-                              gl.GL_LUMINANCE12_ALPHA4, gl.GL_LUMINANCE12_ALPHA12, gl.GL_LUMINANCE16_ALPHA16,
-                              gl.GL_INTENSITY12, gl.GL_INTENSITY16, gl.GL_RGB12, gl.GL_RGB16, gl.GL_RGBA12,
-                              gl.GL_RGBA16)},
-    gl.GL_LUMINANCE4_ALPHA4: (4,) * 6, gl.GL_R3_G3_B2: (3, 3, 2, 0, 0, 0), gl.GL_RGB4: (4,) * 6,
-    gl.GL_RGB5: (5,) * 6, gl.GL_RGB10: (10,) * 6, gl.GL_RGBA2: (4,) * 6, gl.GL_RGBA4: (4,) * 6,
-    gl.GL_RGB5_A1: (5, 5, 5, 1, 0, 0), gl.GL_RGB10_A2: (10, 10, 10, 2, 0, 0),
-}
-
-
 def component_sizes(image: TextureImage) -> tuple[int, ...]:
     """The bits of each component (SIZE_PNAMES order) of ``image``'s format, as Mesa reports them."""
-    bits = _FORMAT_BITS.get(image.internal_format, (8,) * 6)
+    bits = format_bits(image.internal_format)
     present = _BASE_COMPONENTS[image.base_format]
     return tuple(b if has else 0 for b, has in zip((*bits, 0), present))
 
 
 IMAGE_TARGETS = (gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_3D, *CUBE_MAP_FACES)
-PROXY_TARGETS = (gl.GL_PROXY_TEXTURE_1D, gl.GL_PROXY_TEXTURE_2D, gl.GL_PROXY_TEXTURE_3D,
-                 gl.GL_PROXY_TEXTURE_CUBE_MAP)
 LEVEL_PNAMES = (gl.GL_TEXTURE_WIDTH, gl.GL_TEXTURE_HEIGHT, gl.GL_TEXTURE_DEPTH, gl.GL_TEXTURE_INTERNAL_FORMAT,
                 gl.GL_TEXTURE_BORDER, gl.GL_TEXTURE_COMPRESSED, gl.GL_TEXTURE_COMPRESSED_IMAGE_SIZE,
                 *SIZE_PNAMES)
@@ -160,14 +481,10 @@ LEVEL_PNAMES = (gl.GL_TEXTURE_WIDTH, gl.GL_TEXTURE_HEIGHT, gl.GL_TEXTURE_DEPTH, 
 def _level_image(ctx: Context, call: str, target: int, level: int) -> TextureImage | None:
     if target not in IMAGE_TARGETS and target not in PROXY_TARGETS:
         raise invalid_enum(f"{call}: {target!r} is not a texture image target")
-    three_d = target in (gl.GL_TEXTURE_3D, gl.GL_PROXY_TEXTURE_3D)
-    levels = MAX_3D_TEXTURE_LEVELS if three_d else MAX_TEXTURE_LEVELS
-    if not 0 <= level < levels:
-        raise invalid_value(f"{call}: level {level} is outside 0..{levels - 1}")
+    _check_level(call, level, _levels_for(target))
     if target in PROXY_TARGETS:
         return ctx.textures.proxies.get((int(target), level))
-    object_target = gl.GL_TEXTURE_CUBE_MAP if target in CUBE_MAP_FACES else target
-    return bound_texture(ctx, object_target).images(target).get(level)
+    return bound_texture(ctx, _object_target(target)).images(target).get(level)
 
 
 def _level_parameter(ctx: Context, call: str, target: int, level: Any, pname: int) -> int:
@@ -181,7 +498,7 @@ def _level_parameter(ctx: Context, call: str, target: int, level: Any, pname: in
     if pname == gl.GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
         raise invalid_operation(f"{call}: the image is not compressed")
     values = {gl.GL_TEXTURE_WIDTH: image.width, gl.GL_TEXTURE_HEIGHT: image.height,
-              gl.GL_TEXTURE_DEPTH: 1, gl.GL_TEXTURE_INTERNAL_FORMAT: image.internal_format,
+              gl.GL_TEXTURE_DEPTH: image.depth, gl.GL_TEXTURE_INTERNAL_FORMAT: image.internal_format,
               gl.GL_TEXTURE_BORDER: image.border, gl.GL_TEXTURE_COMPRESSED: 0,
               **dict(zip(SIZE_PNAMES, component_sizes(image)))}
     return int(values[pname])

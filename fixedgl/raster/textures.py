@@ -81,7 +81,8 @@ class TextureParams:
 
 @dataclass(frozen=True)
 class TextureImage:
-    """One mipmap level: RGBA texels (height, width, 4) float32, bottom row first."""
+    """One mipmap level: RGBA texels (height, width, 4) float32, bottom row first (a 1D image is one
+    row; a 3D image's texels are (depth, height, width, 4))."""
 
     width: int
     height: int
@@ -89,6 +90,7 @@ class TextureImage:
     base_format: int
     texels: np.ndarray
     border: int = 0  # only a proxy's image keeps its border (stored images have it stripped)
+    depth: int = 1  # 3D images: texels are (depth, height, width, 4)
 
 
 @dataclass
@@ -169,11 +171,57 @@ class TextureObjects:
 
 def quantize8(values: np.ndarray) -> np.ndarray:
     """Round [0, 1] values to the nearest 8-bit unorm level (what an RGBA8 texture stores)."""
-    return (np.rint(np.clip(values, 0.0, 1.0) * 255.0) / 255.0).astype(np.float32)
+    return quantize(values, 8)
 
 
-def to_internal(rgba: np.ndarray, base_format: int) -> np.ndarray:
-    """RGBA groups (GL's conversion of the client data) to the base format's texels (Table 3.15)."""
+def quantize(values: np.ndarray, bits: int | np.ndarray) -> np.ndarray:
+    """Round [0, 1] values to the nearest ``bits``-bit unorm level (per component when an array)."""
+    levels = 2.0 ** np.asarray(bits, dtype=np.float64) - 1.0
+    return (np.rint(np.clip(values, 0.0, 1.0) * levels) / levels).astype(np.float32)
+
+
+def widen_to_byte(levels: np.ndarray, bits: int) -> np.ndarray:
+    """``bits``-bit unorm levels (fewer than 8 bits) as bytes by repeating their bits, as llvmpipe
+    unpacks them to 8 bits (a 5-bit 7 is the byte 57, not round(7 * 255 / 31))."""
+    widened = np.zeros_like(levels)
+    position = 8 - bits
+    while position > -bits:
+        widened |= levels << position if position >= 0 else levels >> -position
+        position -= bits
+    return widened
+
+
+# Bits per component of the formats Mesa llvmpipe chooses for the sized internal formats that do
+# not store 8 bits per component (measured with glGetTexLevelParameteriv): red, green, blue,
+# alpha, luminance, intensity.
+FORMAT_BITS: dict[int, tuple[int, int, int, int, int, int]] = {
+    **{f: (16,) * 6 for f in (gl.GL_ALPHA12, gl.GL_ALPHA16, gl.GL_LUMINANCE12, gl.GL_LUMINANCE16,
+                              gl.GL_LUMINANCE12_ALPHA4, gl.GL_LUMINANCE12_ALPHA12, gl.GL_LUMINANCE16_ALPHA16,
+                              gl.GL_INTENSITY12, gl.GL_INTENSITY16, gl.GL_RGB12, gl.GL_RGB16, gl.GL_RGBA12,
+                              gl.GL_RGBA16)},
+    gl.GL_LUMINANCE4_ALPHA4: (4,) * 6, gl.GL_R3_G3_B2: (3, 3, 2, 0, 0, 0), gl.GL_RGB4: (4,) * 6,
+    gl.GL_RGB5: (5,) * 6, gl.GL_RGB10: (10,) * 6, gl.GL_RGBA2: (4,) * 6, gl.GL_RGBA4: (4,) * 6,
+    gl.GL_RGB5_A1: (5, 5, 5, 1, 0, 0), gl.GL_RGB10_A2: (10, 10, 10, 2, 0, 0),
+}
+
+
+def format_bits(internal_format: int) -> tuple[int, int, int, int, int, int]:
+    return FORMAT_BITS.get(internal_format, (8,) * 6)
+
+
+def texel_bits(internal_format: int, base_format: int) -> np.ndarray:
+    """Bits of the stored R, G, B, A texel components (luminance and intensity fill R, G, B)."""
+    red, green, blue, alpha, luminance, intensity = format_bits(internal_format)
+    if base_format in (gl.GL_LUMINANCE, gl.GL_LUMINANCE_ALPHA):
+        return np.array([luminance] * 3 + [alpha if base_format == gl.GL_LUMINANCE_ALPHA else 8])
+    if base_format == gl.GL_INTENSITY:
+        return np.array([intensity] * 4)
+    return np.array([red, green, blue, alpha if base_format != gl.GL_RGB else 8])
+
+
+def to_internal(rgba: np.ndarray, base_format: int, internal_format: int = gl.GL_RGBA8) -> np.ndarray:
+    """RGBA groups (GL's conversion of the client data) to the base format's texels (Table 3.15),
+    rounded to the bits the internal format stores."""
     r, a = rgba[..., 0:1], rgba[..., 3:4]
     ones = np.ones_like(r)
     if base_format == gl.GL_ALPHA:
@@ -188,7 +236,9 @@ def to_internal(rgba: np.ndarray, base_format: int) -> np.ndarray:
         texels = np.concatenate([rgba[..., :3], ones], axis=-1)
     else:
         texels = rgba
-    return quantize8(texels)
+    bits = texel_bits(internal_format, base_format)
+    bits = np.where(bits == 0, 8, bits)  # a component the format lacks stays as the base format makes it
+    return quantize(texels, bits)
 
 
 def generate_mipmaps(texture: TextureObject) -> None:
@@ -201,7 +251,8 @@ def generate_mipmaps(texture: TextureObject) -> None:
         if texels.shape[1] > 1:
             texels = 0.5 * (texels[:, 0:-1:2] + texels[:, 1::2])
         image = TextureImage(max(image.width >> 1, 1), max(image.height >> 1, 1), image.internal_format,
-                             image.base_format, quantize8(texels))
+                             image.base_format, quantize(texels, texel_bits(image.internal_format,
+                                                                            image.base_format)))
         texture.levels[level] = image
 
 
