@@ -151,7 +151,9 @@ STENCIL_OPS = ("GL_KEEP", "GL_ZERO", "GL_REPLACE", "GL_INCR", "GL_DECR", "GL_INV
 STENCIL = Area(
     pnames=("GL_STENCIL_FUNC", "GL_STENCIL_REF", "GL_STENCIL_VALUE_MASK", "GL_STENCIL_FAIL",
             "GL_STENCIL_PASS_DEPTH_FAIL", "GL_STENCIL_PASS_DEPTH_PASS", "GL_STENCIL_WRITEMASK",
-            "GL_STENCIL_CLEAR_VALUE", "GL_STENCIL_BITS"),
+            "GL_STENCIL_CLEAR_VALUE", "GL_STENCIL_BITS", "GL_STENCIL_BACK_FUNC", "GL_STENCIL_BACK_REF",
+            "GL_STENCIL_BACK_VALUE_MASK", "GL_STENCIL_BACK_FAIL", "GL_STENCIL_BACK_PASS_DEPTH_FAIL",
+            "GL_STENCIL_BACK_PASS_DEPTH_PASS", "GL_STENCIL_BACK_WRITEMASK"),
     enables=("GL_STENCIL_TEST",), bit="GL_STENCIL_BUFFER_BIT",
     calls={
         **{f"glStencilFunc-{f}": (lambda gl, f=f: gl.glStencilFunc(_e(gl, f), 7, 0x3C))
@@ -165,6 +167,15 @@ STENCIL = Area(
         "glStencilMask": lambda gl: gl.glStencilMask(0xA5),
         "glStencilMask-zero": lambda gl: gl.glStencilMask(0),
         "glStencilMask-wide": lambda gl: gl.glStencilMask(0x12345),
+        **{f"glStencilFuncSeparate-{face}": (lambda gl, face=face: gl.glStencilFuncSeparate(
+            _e(gl, face), gl.GL_GEQUAL, 9, 0x0F)) for face in ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")},
+        **{f"glStencilOpSeparate-{face}": (lambda gl, face=face: gl.glStencilOpSeparate(
+            _e(gl, face), gl.GL_INCR_WRAP, gl.GL_ZERO, gl.GL_REPLACE))
+           for face in ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")},
+        **{f"glStencilMaskSeparate-{face}": (lambda gl, face=face: gl.glStencilMaskSeparate(
+            _e(gl, face), 0x3)) for face in ("GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK")},
+        "glStencilFuncSeparate-back_then_glStencilFunc": lambda gl: (
+            gl.glStencilFuncSeparate(gl.GL_BACK, gl.GL_NEVER, 3, 1), gl.glStencilFunc(gl.GL_EQUAL, 4, 2)),
         "glClearStencil": lambda gl: gl.glClearStencil(0x5A),
         "glClearStencil-above_range": lambda gl: gl.glClearStencil(0x1FF),
         "glClearStencil-negative": lambda gl: gl.glClearStencil(-3),
@@ -176,6 +187,13 @@ STENCIL = Area(
         "glStencilOp-bad_fail": lambda gl: gl.glStencilOp(BAD_ENUM, gl.GL_ZERO, gl.GL_ZERO),
         "glStencilOp-bad_zfail": lambda gl: gl.glStencilOp(gl.GL_ZERO, BAD_ENUM, gl.GL_ZERO),
         "glStencilOp-bad_zpass": lambda gl: gl.glStencilOp(gl.GL_ZERO, gl.GL_ZERO, gl.GL_LESS),
+        "glStencilFuncSeparate-bad_face": lambda gl: gl.glStencilFuncSeparate(gl.GL_LEFT, gl.GL_LESS, 1, 1),
+        "glStencilFuncSeparate-bad_func": lambda gl: gl.glStencilFuncSeparate(gl.GL_BACK, gl.GL_KEEP, 1, 1),
+        "glStencilOpSeparate-bad_face": lambda gl: gl.glStencilOpSeparate(
+            BAD_ENUM, gl.GL_ZERO, gl.GL_ZERO, gl.GL_ZERO),
+        "glStencilOpSeparate-bad_op": lambda gl: gl.glStencilOpSeparate(
+            gl.GL_FRONT, gl.GL_ZERO, gl.GL_ZERO, gl.GL_NEVER),
+        "glStencilMaskSeparate-bad_face": lambda gl: gl.glStencilMaskSeparate(gl.GL_NONE, 0),
     },
 )
 

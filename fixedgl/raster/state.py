@@ -220,8 +220,10 @@ class FogState:
 
 @dataclass(frozen=True)
 class StencilState:
-    """GL_STENCIL_BUFFER_BIT (the enable lives in ``ctx.enabled``). ``ref`` and ``clear`` are kept
-    as given (queries clamp the reference to the buffer's range); the masks are GLuint."""
+    """GL_STENCIL_BUFFER_BIT (the enable lives in ``ctx.enabled``): the front face's function,
+    reference, masks and operations, the back face's (``back_*``, GL 2.0's separate stencil), and
+    the clear value. ``ref`` and ``clear`` are kept as given (queries clamp the reference to the
+    buffer's range); the masks are GLuint."""
 
     func: int = gl.GL_ALWAYS
     ref: int = 0
@@ -230,6 +232,13 @@ class StencilState:
     depth_fail: int = gl.GL_KEEP
     depth_pass: int = gl.GL_KEEP
     write_mask: int = STENCIL_MAX
+    back_func: int = gl.GL_ALWAYS
+    back_ref: int = 0
+    back_value_mask: int = STENCIL_MAX
+    back_fail: int = gl.GL_KEEP
+    back_depth_fail: int = gl.GL_KEEP
+    back_depth_pass: int = gl.GL_KEEP
+    back_write_mask: int = STENCIL_MAX
     clear: int = 0
 
 
