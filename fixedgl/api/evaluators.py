@@ -391,8 +391,11 @@ def _step(segments: int, low: float, high: float) -> float:
         return float(F32(F32(F32(high) - F32(low)) / F32(segments)))
 
 
-def _draw(ctx: Context, mode: int, evaluated: dict[str, np.ndarray], index: np.ndarray) -> None:
-    """One primitive of glEvalMesh: the evaluated vertices ``index``, the current values elsewhere."""
+def _draw(ctx: Context, mode: int, evaluated: dict[str, np.ndarray], index: np.ndarray,
+          runs: tuple[tuple[int, int, int], ...] = ()) -> None:
+    """The primitive of glEvalMesh of the evaluated vertices ``index`` (with ``runs``: the several
+    polygon primitives (mode, first, count) they make, drawn as one batch, each as drawn alone);
+    attributes no map gives take the current values."""
     if index.size == 0:
         return
     current = ctx.current
@@ -406,7 +409,7 @@ def _draw(ctx: Context, mode: int, evaluated: dict[str, np.ndarray], index: np.n
     batch = VertexBatch(
         mode=mode, positions=evaluated["position"][index], normals=column("normal", current.normal),
         colors=column("color", current.color), texcoords=column("texture_coords", current.texture_coords),
-        edge_flags=np.full(count, bool(current.edge_flag)))
+        edge_flags=np.full(count, bool(current.edge_flag)), runs=runs)
     draw_batch(ctx, batch)
     if ctx.enabled[gl.GL_COLOR_MATERIAL]:
         ctx.apply_color_material()  # as glEnd does
@@ -452,10 +455,12 @@ def glEvalMesh2(ctx: Context, mode: int, i1: int, i2: int, j1: int, j2: int) -> 
             _draw(ctx, gl.GL_LINE_STRIP, evaluated, row)
         for column in grid_index.T:
             _draw(ctx, gl.GL_LINE_STRIP, evaluated, column)
-    else:
-        for j in range(v.size - 1):
-            strip = np.stack([grid_index[j], grid_index[j + 1]], axis=1).reshape(-1)
-            _draw(ctx, gl.GL_TRIANGLE_STRIP, evaluated, strip)
+    elif v.size > 1:
+        # One triangle strip per row: (u_i, v_j), (u_i, v_j+1), (u_i+1, v_j), ...
+        strips = np.stack([grid_index[:-1], grid_index[1:]], axis=2).reshape(-1)
+        length = 2 * u.size
+        runs = tuple((gl.GL_TRIANGLE_STRIP, j * length, length) for j in range(v.size - 1))
+        _draw(ctx, gl.GL_TRIANGLE_STRIP, evaluated, strips, runs)
 
 
 # --- glGetMap ------------------------------------------------------------------------------------
