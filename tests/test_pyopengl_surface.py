@@ -329,6 +329,12 @@ def test_absent_core_function_in_a_version_module_is_null(monkeypatch):
     assert not module.glBlendColor and not module.glInitGl14VERSION()
 
 
+def test_module_families_are_the_tables():
+    import fixedgl.pyopengl.modules as modules
+
+    assert set(modules.VENDORS) == {key.partition(".")[0] for key in extension_table.MODULES}
+
+
 def test_version_constants_agree_with_fixedgls_enums():
     """The table (from PyOpenGL's declarations) and fixedgl.constants (from its raw modules) agree."""
     for version in ("GL_1_0", "GL_1_1", "GL_1_2", "GL_1_3", "GL_1_4", "GL_1_5", "GL_2_0", "GL_2_1"):

@@ -13,14 +13,14 @@ from collections.abc import Callable
 from functools import cache
 from typing import Any
 
-from fixedgl.pyopengl.extension_table import MODULES
-
 VERSION_PREFIX = "GL_VERSION_"
 
 
 @cache
 def _functions_by_extension() -> dict[str, dict[str, str | None]]:
-    return {extension: functions for extension, _constants, functions in MODULES.values()}
+    from fixedgl.pyopengl.modules import table
+
+    return {extension: functions for extension, _constants, functions in table().values()}
 
 
 def advertised() -> list[str]:

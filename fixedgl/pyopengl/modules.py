@@ -16,6 +16,7 @@ with an error naming it and what fixedgl covers.
 
 from __future__ import annotations
 
+import functools
 import importlib.abc
 import importlib.machinery
 import sys
@@ -25,12 +26,20 @@ from typing import Any
 
 from fixedgl._constant import Constant
 from fixedgl.pyopengl.error import NullFunction
-from fixedgl.pyopengl.extension_table import MODULES
 
 PACKAGE = "fixedgl.GL"
-VENDORS = sorted({key.partition(".")[0] for key in MODULES})
+# The module families of the table (the generator's VENDORS, and VERSION).
+VENDORS = ("ARB", "EXT", "MESA", "SGIS", "VERSION")
 COVERAGE = (f"fixedgl provides {', '.join(f'OpenGL.GL.{v}.*' for v in VENDORS if v != 'VERSION')} "
             f"as PyOpenGL names them, and OpenGL.GL.VERSION.GL_1_0 .. GL_2_1")
+
+
+@functools.cache
+def table() -> dict[str, tuple[str, dict[str, int], dict[str, str | None]]]:
+    """:data:`fixedgl.pyopengl.extension_table.MODULES`, loaded on first use (it is large)."""
+    from fixedgl.pyopengl.extension_table import MODULES
+
+    return MODULES
 
 
 def absent_name(module: str, name: str) -> AttributeError:
@@ -82,7 +91,7 @@ def build(key: str, fullname: str) -> types.ModuleType:
     """The module for table entry ``key`` (``"ARB.multitexture"``) named ``fullname``."""
     from fixedgl.pyopengl import extensions
 
-    extension, constants, functions = MODULES[key]
+    extension, constants, functions = table()[key]
     module = types.ModuleType(fullname, f"fixedgl's {extension}: PyOpenGL's OpenGL.GL.{key}")
     namespace: dict[str, Any] = {name: Constant(name, value) for name, value in constants.items()}
     namespace.update({name: resolve(name, core) for name, core in functions.items()})
@@ -114,7 +123,7 @@ class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
         parts = fullname[len(PACKAGE) + 1:].split(".")
         if len(parts) == 1 and parts[0] in VENDORS:
             return importlib.machinery.ModuleSpec(fullname, self, is_package=True)
-        if len(parts) == 2 and ".".join(parts) in MODULES:
+        if len(parts) == 2 and ".".join(parts) in table():
             return importlib.machinery.ModuleSpec(fullname, self)
         raise _unknown(fullname)
 
