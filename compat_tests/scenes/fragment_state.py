@@ -718,7 +718,10 @@ def _argument_forms(gl: GLModule) -> Any:
     gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, np.array([0.5, 0.125, 2.0]))
     gl.glPointParameterfv(gl.GL_POINT_SIZE_MAX, (ctypes.c_float * 1)(7.5))
     gl.glPolygonStipple(np.frombuffer(STIPPLE, dtype=np.uint8))
-    return {"fog": read(gl, FOG), "point": read(gl, POINT), "stipple": stipple(gl), "errors": errors(gl)}
+    into = np.zeros(128, dtype=np.uint8)
+    returned = gl.glGetPolygonStipple(into)
+    return {"fog": read(gl, FOG), "point": read(gl, POINT), "stipple": stipple(gl), "into": into.tolist(),
+            "returned": [int(v) for v in returned], "errors": errors(gl)}
 
 
 add_scene("fragment-argument_forms", _argument_forms)

@@ -164,15 +164,24 @@ def glPolygonStipple(ctx: Context, mask: Any) -> None:
 
 
 @entry_point(listable=False)
-def glGetPolygonStipple(ctx: Context) -> np.ndarray:
-    """The pattern as uint8 bytes written through the pack modes (128 bytes with the defaults)."""
+def glGetPolygonStipple(ctx: Context, mask: Any = None) -> Any:
+    """The pattern as uint8 bytes written through the pack modes (128 bytes with the defaults);
+    as in PyOpenGL, into ``mask`` (an array, returned) when one is passed."""
     positions = _bit_positions(ctx.pixel_store, "pack")
     out = np.zeros(int(positions.max()) // 8 + 1, dtype=np.uint8)
+    target = None
+    if mask is not None:
+        target = np.asarray(mask).reshape(-1)
+        if target.size < out.size:
+            raise ValueError(f"glGetPolygonStipple: the array holds {target.size} bytes, {out.size} needed")
     rows = np.array(ctx.polygon_stipple.rows, dtype=np.uint64)[:, None]
     bits = (rows >> np.arange(STIPPLE_SIZE - 1, -1, -1, dtype=np.uint64)[None, :]) & np.uint64(1)
     np.bitwise_or.at(out, (positions // 8).reshape(-1),
                      (bits.reshape(-1).astype(np.uint8) << (7 - positions % 8).reshape(-1).astype(np.uint8)))
-    return out
+    if target is None:
+        return out
+    target[:out.size] = out
+    return mask
 
 
 QUERIES = {
