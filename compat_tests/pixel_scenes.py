@@ -875,3 +875,26 @@ def copypixels_zoom(gl: GLModule) -> None:
     gl.glPixelTransferf(gl.GL_RED_BIAS, 0.0)
     gl.glRasterPos2i(10, 10)
     gl.glCopyPixels(0, 0, 30, 30, gl.GL_COLOR)  # overlapping: the source is read first
+
+
+@pixel_scene()
+def draw_buffers_and_logic_over_blend(gl: GLModule) -> None:
+    """Quads drawn to GL_BACK and GL_FRONT_AND_BACK (OSMesa's front and back are one buffer), one to
+    GL_NONE (not drawn), read from GL_BACK; then a logic op with blending also enabled (the logic
+    op replaces blending)."""
+    clear(gl, (0.1, 0.2, 0.3, 1.0))
+    ortho(gl)
+    gl.glDrawBuffer(gl.GL_BACK)
+    flat_quad(gl, 8, 8, 60, 60, (0.9, 0.3, 0.2, 1.0))
+    gl.glDrawBuffer(gl.GL_NONE)
+    flat_quad(gl, 30, 30, 100, 100, (1.0, 1.0, 1.0, 1.0))
+    gl.glDrawBuffer(gl.GL_FRONT_AND_BACK)
+    gl.glColorMask(gl.GL_FALSE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    flat_quad(gl, 70, 8, 120, 60, (0.9, 0.8, 0.7, 1.0))
+    gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glEnable(gl.GL_COLOR_LOGIC_OP)
+    gl.glLogicOp(gl.GL_XOR)
+    flat_quad(gl, 20, 70, 110, 120, (0.5, 0.75, 0.25, 0.3))
+    gl.glReadBuffer(gl.GL_BACK)
