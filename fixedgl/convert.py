@@ -169,3 +169,9 @@ def to_gl_uint_bits(value: float) -> int:
         return 0
     bits = int(value) & 0xFFFFFFFF
     return bits - (1 << 32) if bits >> 31 else bits
+
+
+def enum_from_float(value: float) -> int | None:
+    """An enum passed as a float parameter, truncated as Mesa's ``(GLenum) (GLint)`` cast does
+    (None for NaN and infinities, which name no enum)."""
+    return int(value) if np.isfinite(value) else None

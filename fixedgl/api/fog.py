@@ -7,7 +7,6 @@ signed-integer mapping, and every other integer (glFogi's color too) is converte
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 from typing import Any
 
@@ -21,16 +20,16 @@ __all__ = ["glFogf", "glFogfv", "glFogi", "glFogiv"]
 
 FOG_MODES = (gl.GL_LINEAR, gl.GL_EXP, gl.GL_EXP2)
 FOG_COORD_SOURCES = (gl.GL_FOG_COORD, gl.GL_FRAGMENT_DEPTH)
+# The fields that hold enums: their values, and how errors name them.
+ENUM_FIELDS = {
+    "mode": (FOG_MODES, "GL_LINEAR, GL_EXP or GL_EXP2"),
+    "coord_src": (FOG_COORD_SOURCES, "GL_FOG_COORD or GL_FRAGMENT_DEPTH"),
+}
 # pname -> the FogState field it sets.
 FOG_FIELDS = {
     gl.GL_FOG_MODE: "mode", gl.GL_FOG_DENSITY: "density", gl.GL_FOG_START: "start", gl.GL_FOG_END: "end",
     gl.GL_FOG_INDEX: "index", gl.GL_FOG_COLOR: "color", gl.GL_FOG_COORD_SRC: "coord_src",
 }
-
-
-def _as_enum(value: float) -> int | None:
-    """An enum passed as a float, truncated as Mesa's ``(GLenum) (GLint)`` cast does."""
-    return int(value) if math.isfinite(value) else None
 
 
 def _set_fog(ctx: Context, call: str, pname: int, values: tuple[float, ...]) -> None:
@@ -40,16 +39,12 @@ def _set_fog(ctx: Context, call: str, pname: int, values: tuple[float, ...]) -> 
         raise invalid_enum(f"{call}: {pname!r} is not a fog parameter")
     first = values[0]
     value: Any
-    if field == "mode":
-        value = _as_enum(first)
-        if value not in FOG_MODES:
-            raise invalid_enum(f"{call}: {first!r} is not GL_LINEAR, GL_EXP or GL_EXP2")
-        value = convert.named(value, FOG_MODES)
-    elif field == "coord_src":
-        value = _as_enum(first)
-        if value not in FOG_COORD_SOURCES:
-            raise invalid_enum(f"{call}: {first!r} is not GL_FOG_COORD or GL_FRAGMENT_DEPTH")
-        value = convert.named(value, FOG_COORD_SOURCES)
+    if field in ENUM_FIELDS:
+        choices, names = ENUM_FIELDS[field]
+        value = convert.enum_from_float(first)
+        if value not in choices:
+            raise invalid_enum(f"{call}: {first!r} is not {names}")
+        value = convert.named(value, choices)
     elif field == "color":
         value = tuple(convert.clamp(v, 0.0, 1.0) for v in values)
     else:

@@ -67,7 +67,7 @@ def _point_parameter(ctx: Context, call: str, pname: int, values: tuple[float, .
     if field in NON_NEGATIVE and convert.as_gl_float(value) < 0:
         raise invalid_value(f"{call}: {field} must not be negative, got {value}")
     if field == "sprite_coord_origin":
-        origin = int(value) if np.isfinite(value) else None
+        origin = convert.enum_from_float(value)
         if origin not in SPRITE_ORIGINS:
             raise invalid_value(f"{call}: {value!r} is not GL_LOWER_LEFT or GL_UPPER_LEFT")
         value = convert.named(origin, SPRITE_ORIGINS)
