@@ -18,10 +18,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from fixedgl.lighting.kernels import fused_available
 from fixedgl.raster.fragments import Fragments
 
 SUBPIXEL = 256  # 8 bits of subpixel precision
 CHUNK = 1 << 21  # candidate pixels tested at once
+use_compiled = True  # False: coverage by numpy (the reference) even where numba is present
 
 
 def snap(coords: np.ndarray) -> np.ndarray:
@@ -121,25 +123,47 @@ def _spans(rows_tri: np.ndarray, py: np.ndarray, lo: np.ndarray, hi: np.ndarray,
     return lo, hi
 
 
-def _chunk(tris: np.ndarray, px0: np.ndarray, px1: np.ndarray, py0: np.ndarray, heights: np.ndarray,
-           edges: list[tuple[np.ndarray, np.ndarray, np.ndarray]], planes: np.ndarray,
-           window: np.ndarray, height: int, derivatives: bool) -> Fragments | None:
-    # One span per row of each triangle's bounding box, then its pixels.
+def _covered_numpy(tris: np.ndarray, px0: np.ndarray, px1: np.ndarray, py0: np.ndarray,
+                   heights: np.ndarray, edges: list[tuple[np.ndarray, np.ndarray, np.ndarray]],
+                   z_plane: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Pixels (x, y), triangle and window z: one span per row of each triangle's bounding box,
+    then its pixels (the reference of :mod:`fixedgl.raster.coverage_kernel`)."""
     row_owner = np.repeat(np.arange(len(tris)), heights)
     row_y = py0[row_owner] + np.arange(len(row_owner)) - np.repeat(np.cumsum(heights) - heights, heights)
     rows_tri = tris[row_owner]
     lo, hi = _spans(rows_tri, row_y, px0[row_owner], px1[row_owner], edges)
     lengths = np.maximum(hi - lo + 1, 0)
     total = int(lengths.sum())
-    if total == 0:
-        return None
     within = np.arange(total) - np.repeat(np.cumsum(lengths) - lengths, lengths)
     px = np.repeat(lo, lengths) + within
     py = np.repeat(row_y, lengths)
     tri = np.repeat(rows_tri, lengths)
+    plane = z_plane[tri]
+    z = plane[:, 0] * (px + 0.5) + plane[:, 1] * (py + 0.5) + plane[:, 2]
+    return px, py, tri, z
+
+
+def _covered(tris: np.ndarray, px0: np.ndarray, px1: np.ndarray, py0: np.ndarray, heights: np.ndarray,
+             edges: list[tuple[np.ndarray, np.ndarray, np.ndarray]],
+             z_plane: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The compiled coverage where numba is present (the same fragments), else numpy's."""
+    if not (use_compiled and fused_available()):
+        return _covered_numpy(tris, px0, px1, py0, heights, edges, z_plane)
+    from fixedgl.raster.coverage_kernel import covered
+
+    a, b, c = (np.ascontiguousarray(np.stack(column, axis=1)) for column in zip(*edges))
+    return covered(tris.astype(np.int64), px0.astype(np.int64), px1.astype(np.int64),
+                   py0.astype(np.int64), heights.astype(np.int64), a, b, c, z_plane)
+
+
+def _chunk(tris: np.ndarray, px0: np.ndarray, px1: np.ndarray, py0: np.ndarray, heights: np.ndarray,
+           edges: list[tuple[np.ndarray, np.ndarray, np.ndarray]], planes: np.ndarray,
+           window: np.ndarray, height: int, derivatives: bool) -> Fragments | None:
     # Window z from its plane (linear in screen space); the vertex weights only when needed.
-    z_plane = np.einsum("mic,mi->mc", planes, window[:, :, 2])[tri]
-    z = z_plane[:, 0] * (px + 0.5) + z_plane[:, 1] * (py + 0.5) + z_plane[:, 2]
+    z_plane = np.einsum("mic,mi->mc", planes, window[:, :, 2])
+    px, py, tri, z = _covered(tris, px0, px1, py0, heights, edges, z_plane)
+    if len(px) == 0:
+        return None
     inverse_w = 1.0 / window[:, :, 3]
 
     def weigher(x: np.ndarray, y: np.ndarray, prim: np.ndarray) -> np.ndarray:
