@@ -280,6 +280,11 @@ def _blend_is_identity(state: ColorBufferState) -> bool:
                for eq, src, dst in terms)
 
 
+def _writes_color(state: ColorBufferState) -> bool:
+    """Whether any color reaches the buffer: a channel of the color mask on, a draw buffer selected."""
+    return any(state.color_mask) and state.draw_buffer != gl.GL_NONE
+
+
 def _reads_destination(ctx: Context) -> bool:
     """Whether the color written depends on the one in the buffer: a logic op other than GL_COPY
     (which replaces blending when enabled, GL 2.1 section 4.1.10), or blending other than the identity."""
@@ -311,11 +316,12 @@ def _last_per_pixel(pixels: np.ndarray) -> np.ndarray:
 
 
 def _color_stage(ctx: Context, framebuffer: Framebuffer, pixels: np.ndarray, colors: np.ndarray) -> None:
-    """Blend (in order) and store colors that passed every test, through the color mask."""
+    """Blend or apply the logic op (in order) and store colors that passed every test, through
+    the color mask."""
     state = ctx.color_buffer
-    mask = np.array(state.color_mask, dtype=bool)
-    if not mask.any() or len(pixels) == 0 or state.draw_buffer == gl.GL_NONE:
+    if len(pixels) == 0 or not _writes_color(state):
         return
+    mask = np.array(state.color_mask, dtype=bool)
     if not _reads_destination(ctx):
         last = _last_per_pixel(pixels)
         _store(framebuffer, pixels[last], color_to_unorm8(colors[last]), mask)
@@ -356,8 +362,7 @@ def process(ctx: Context, framebuffer: Framebuffer, fragments: Fragments,
         keep = _depth_stage(ctx, framebuffer, fragments, pixels)
         fragments, pixels = fragments.take(keep), pixels[keep]
     ctx.queries.count_samples(len(pixels))  # an active occlusion query counts what passed
-    state = ctx.color_buffer
-    if len(fragments) == 0 or not any(state.color_mask) or state.draw_buffer == gl.GL_NONE:
+    if len(fragments) == 0 or not _writes_color(ctx.color_buffer):
         return
     if not _reads_destination(ctx):
         keep = _last_per_pixel(pixels)
