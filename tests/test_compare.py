@@ -111,6 +111,8 @@ def test_names_are_looked_up_in_fixedgl_and_the_import_hook() -> None:
     assert found == {"OpenGL.GL": {"glBegin", "glVertex3f"}, "OpenGL.GLUT": {"glutInit"},
                      "OpenGL.GL.NOSUCH.module": set()}
     assert namespaces.missing({"OpenGL.GLU": ["gluSphere", "gluNoSuch"]}) == {"OpenGL.GLU": {"gluNoSuch"}}
+    # Constants whose value is 0 are provided too.
+    assert namespaces.missing({"OpenGL.GL": ["GL_POINTS", "GL_FALSE", "GL_NONE"]}) == {"OpenGL.GL": set()}
 
 
 def test_options_among_the_program_arguments() -> None:

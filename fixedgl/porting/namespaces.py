@@ -19,8 +19,12 @@ LIBRARIES = {"OpenGL.GL": "fixedgl.GL", "OpenGL.GLU": "fixedgl.GLU", "OpenGL.GLU
 
 
 def _has(module: ModuleType, name: str) -> bool:
+    """Whether ``module`` provides ``name``: a constant (0 included), or a function that is not
+    PyOpenGL's falsy null-function stand-in."""
     value: Any = getattr(module, name, None)
-    return value is not None and bool(value)
+    if value is None:
+        return False
+    return bool(value) if callable(value) else True
 
 
 def provided(names: Mapping[str, Iterable[str]]) -> dict[str, set[str]]:
