@@ -677,6 +677,45 @@ def _coords_partial_maps(gl: GLModule) -> JSON:
 register("eval_fb_coords_partial_maps", _coords_partial_maps)
 
 
+def _coords_lit(gl: GLModule) -> JSON:
+    """glEvalCoord2 / glEvalPoint2 lit: with the current normal, GL_AUTO_NORMAL's normals (also
+    over a normal map's), and a normal map's."""
+    _patch_setup(gl, 4, 3, colors=False)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.5, 0.25, 1.0, 0.0))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.75, 0.75, 0.75, 1.0))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 10.0)
+    gl.glNormal3f(0.0, 0.0, -1.0)
+    normals = points((3, 2, 3), 12)
+    normals[..., 2] = 1.0
+    gl.glMap2f(gl.GL_MAP2_NORMAL, 0.0, 1.0, 0.0, 1.0, normals)
+    gl.glMapGrid2f(4, 0.0, 1.0, 4, 0.0, 1.0)
+
+    def draw(g: GLModule) -> None:
+        g.glBegin(g.GL_TRIANGLE_FAN)
+        g.glEvalCoord2f(0.5, 0.5)
+        for i, j in ((0, 0), (4, 0), (4, 4), (0, 4)):
+            g.glEvalPoint2(i, j)
+        g.glEvalCoord2d(0.0, 0.25)
+        g.glEnd()
+
+    # The current normal first: Mesa's evaluation in feedback mode leaves it stale afterwards
+    # (eval_mesa_bug_feedback_current).
+    found = {"current_normal": feedback(gl, draw, "GL_3D_COLOR")}
+    gl.glEnable(gl.GL_AUTO_NORMAL)
+    found["auto_normal"] = feedback(gl, draw, "GL_3D_COLOR")
+    gl.glEnable(gl.GL_MAP2_NORMAL)
+    found["auto_normal_and_normal_map"] = feedback(gl, draw, "GL_3D_COLOR")
+    gl.glDisable(gl.GL_AUTO_NORMAL)
+    found["normal_map"] = feedback(gl, draw, "GL_3D_COLOR")
+    found["errors"] = errors(gl)
+    return found
+
+
+register("eval_fb_coords_lit", _coords_lit)
+
+
 def _points(gl: GLModule) -> JSON:
     _curve_setup(gl)
     _patch_setup(gl, 4, 3)
