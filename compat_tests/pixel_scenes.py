@@ -898,3 +898,33 @@ def draw_buffers_and_logic_over_blend(gl: GLModule) -> None:
     gl.glLogicOp(gl.GL_XOR)
     flat_quad(gl, 20, 70, 110, 120, (0.5, 0.75, 0.25, 0.3))
     gl.glReadBuffer(gl.GL_BACK)
+
+
+@pixel_scene()
+def pixel_rectangles_in_display_lists(gl: GLModule) -> None:
+    """Glyphs and an image compiled into display lists with one unpack state and called with
+    another: lists hold the data as it was unpacked at compile time."""
+    clear(gl)
+    ortho(gl)
+    base = gl.glGenLists(2)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glNewList(base, gl.GL_COMPILE)
+    for _ in range(6):
+        gl.glBitmap(8, 13, 0.0, 0.0, 10.0, 0.0, GLYPH_A)
+    gl.glEndList()
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 2)
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 16)
+    gl.glNewList(base + 1, gl.GL_COMPILE)
+    gl.glDrawPixels(10, 12, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _gradient(16, 12, 3))
+    gl.glEndList()
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 0)
+    for k in range(4):
+        gl.glColor3f(1.0, 0.25 * k, 0.5)
+        gl.glRasterPos2i(6, 10 + 28 * k)
+        gl.glCallList(base)
+        gl.glPixelZoom(1.0 + k, 1.0 + 0.5 * k)
+        gl.glRasterPos2i(70, 6 + 30 * k)
+        gl.glCallList(base + 1)
+    gl.glPixelZoom(1.0, 1.0)

@@ -145,3 +145,25 @@ def test_feedback_of_an_invalid_raster_position_is_empty():
     gl.glBitmap(0, 0, 0.0, 0.0, 1.0, 1.0, None)
     gl.glDrawPixels(1, 1, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, b"\0\0\0")
     assert gl.glRenderMode(gl.GL_RENDER) == [] and not np.asarray(buffer).any()
+
+
+def test_a_display_list_unpacks_a_bitmap_with_the_unpack_state_of_its_compilation():
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    name = gl.glGenLists(1)
+    gl.glNewList(name, gl.GL_COMPILE)
+    gl.glBitmap(8, 2, 0.0, 0.0, 0.0, 0.0, bytes([0x80, 0x01]))  # 2 bytes: only with alignment 1
+    gl.glEndList()
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+    gl.glRasterPos2i(3, 5)
+    gl.glCallList(name)
+    assert lit(frame()) == {(3, 5), (10, 6)}
+
+
+def test_an_erroring_image_command_in_a_list_reports_its_error_when_executed():
+    name = gl.glGenLists(1)
+    gl.glNewList(name, gl.GL_COMPILE)
+    gl.glDrawPixels(1, 1, gl.GL_RGB, gl.GL_UNSIGNED_SHORT_4_4_4_4, b"\0\0")
+    gl.glEndList()
+    with pytest.raises(gl.GLError) as raised:
+        gl.glCallList(name)
+    assert raised.value.err == gl.GL_INVALID_OPERATION

@@ -591,3 +591,23 @@ register("stencil_depth_images", _stencil_and_depth_images(False))
 register("stencil_depth_images-transfer", _stencil_and_depth_images(True), mesa_divergence=(
     "Mesa 22.3 (llvmpipe) copies stencil indices and depths with glCopyPixels without the index "
     "shift and offset or the depth scale; GL 2.1 section 4.3.3 applies them as glDrawPixels does"))
+
+
+def _fog_coordinate_distance(gl: GLModule) -> Any:
+    """GL_CURRENT_RASTER_DISTANCE: the eye distance, or the fog coordinate when it is the fog
+    source (glWindowPos: 0 or the fog coordinate); the index is left alone by both."""
+    gl.glTranslatef(0.0, 0.0, -0.5)
+    gl.glFogCoordf(3.5)
+    gl.glIndexf(7.0)
+    gl.glRasterPos3f(0.25, 0.5, 0.0)
+    eye = raster_state(gl)
+    gl.glWindowPos2f(1.0, 1.0)
+    window = raster_state(gl)
+    gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD)
+    gl.glRasterPos3f(0.25, 0.5, 0.0)
+    fog = raster_state(gl)
+    gl.glWindowPos2f(1.0, 1.0)
+    return {"eye": eye, "window": window, "fog": fog, "window_fog": raster_state(gl), "errors": errors(gl)}
+
+
+register("raster_pos-distance", _fog_coordinate_distance, **POSITION_TOLERANCE)

@@ -19,7 +19,7 @@ Like PyOpenGL it sets GL_PACK_ALIGNMENT to 1 first, so rows are tightly packed.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -27,7 +27,7 @@ import numpy as np
 from fixedgl import constants as gl
 from fixedgl import convert
 from fixedgl.api.framebuffer import framebuffer_of
-from fixedgl.context import Context
+from fixedgl.context import Context, current_context
 from fixedgl.entry import entry_point
 from fixedgl.errors import GLFailure, invalid_enum, invalid_operation, invalid_value
 from fixedgl.pipeline.feedback import emit_feedback, feedback_vertices
@@ -179,6 +179,41 @@ def glGetPixelMapusv(ctx: Context, map: int, values: Any = None) -> Any:
 
 # --- drawing ----------------------------------------------------------------------------------
 
+@dataclass(frozen=True)
+class UnpackedImage:
+    """Image data a display list holds: unpacked when the list is compiled, with the unpack
+    modes of that moment (GL 2.1 section 5.4), as :func:`pixel_ops.unpack_groups` returns it."""
+
+    groups: np.ndarray
+
+
+def _groups(call: str, data: Any, width: int, height: int, format: int, type: int,
+            ctx: Context) -> np.ndarray:
+    if isinstance(data, UnpackedImage):
+        return data.groups
+    return pixel_ops.unpack_groups(call, data, width, height, format, type, ctx.pixel_store)
+
+
+def _unpacked_when_valid(call: str, args: tuple[Any, ...], size_at: int, format: int, type: int,
+                         data_at: int) -> tuple[Any, ...]:
+    """``args`` with the image at ``data_at`` unpacked now, if the call can draw it (an erroring
+    call keeps its arguments: its error is GL's when the list is executed)."""
+    width, height = (convert.integer(call, v) for v in args[size_at:size_at + 2])
+    data = args[data_at]
+    if (width <= 0 or height <= 0 or data is None
+            or pixel_ops.format_type_error(format, type) != gl.GL_NO_ERROR):
+        return args
+    groups = pixel_ops.unpack_groups(call, data, width, height, format, type, current_context().pixel_store)
+    return (*args[:data_at], UnpackedImage(groups), *args[data_at + 1:])
+
+
+def _record_bitmap(args: tuple[Any, ...]) -> tuple[Any, ...]:
+    return _unpacked_when_valid("glBitmap", args, 0, gl.GL_COLOR_INDEX, gl.GL_BITMAP, 6)
+
+
+def _record_draw_pixels(args: tuple[Any, ...]) -> tuple[Any, ...]:
+    return _unpacked_when_valid("glDrawPixels", args, 0, args[2], args[3], 4)
+
 def _check_size(call: str, width: int, height: int) -> None:
     if width < 0 or height < 0:
         raise invalid_value(f"{call}: negative size {width} x {height}")
@@ -204,7 +239,7 @@ def _rounded_position(ctx: Context) -> tuple[int, int]:
     return tuple(int(np.sign(v) * np.floor(abs(v) + 0.5)) for v in (x, y))  # type: ignore[return-value]
 
 
-@entry_point()
+@entry_point(record=_record_bitmap)
 def glBitmap(ctx: Context, width: int, height: int, xorig: float, yorig: float, xmove: float,
              ymove: float, bitmap: Any) -> None:
     """Draw ``bitmap`` (rows of bits, most significant first, through the unpack state) in the
@@ -218,8 +253,7 @@ def glBitmap(ctx: Context, width: int, height: int, xorig: float, yorig: float, 
     if not raster.valid:
         return
     if ctx.render_mode == gl.GL_RENDER and width and height and bitmap is not None:
-        bits = pixel_ops.unpack_groups(call, bitmap, width, height, gl.GL_COLOR_INDEX, gl.GL_BITMAP,
-                                    ctx.pixel_store)[..., 0]
+        bits = _groups(call, bitmap, width, height, gl.GL_COLOR_INDEX, gl.GL_BITMAP, ctx)[..., 0]
         x, y = (int(np.floor(p + BITMAP_EPSILON - o)) for p, o in zip(raster.position[:2], (xorig, yorig)))
         rectangles.draw_bitmap(ctx, x, y, bits, raster.color, raster.position[2])
     elif ctx.render_mode == gl.GL_FEEDBACK:
@@ -249,7 +283,7 @@ def _draw_groups(ctx: Context, x: int, y: int, groups: np.ndarray, format: int, 
         rectangles.draw_colors(ctx, x, y, raster.position[2], rgba, zoom)
 
 
-@entry_point()
+@entry_point(record=_record_draw_pixels)
 def glDrawPixels(ctx: Context, width: int, height: int, format: int, type: int, pixels: Any) -> None:
     """Draw a client image at the raster position (rounded), through pixel transfer and zoom."""
     call = "glDrawPixels"
@@ -263,7 +297,7 @@ def glDrawPixels(ctx: Context, width: int, height: int, format: int, type: int, 
         return
     if ctx.render_mode != gl.GL_RENDER or width == 0 or height == 0 or pixels is None:
         return
-    groups = pixel_ops.unpack_groups(call, pixels, width, height, format, type, ctx.pixel_store)
+    groups = _groups(call, pixels, width, height, format, type, ctx)
     _draw_groups(ctx, *_rounded_position(ctx), groups, format, type)
 
 

@@ -6,8 +6,8 @@ The glyphs and metrics are freeglut's own (:mod:`fixedgl.glut.font_data`, read f
 * Stroke text is drawn as freeglut draws it: each stroke a ``glBegin(GL_LINE_STRIP)`` of
   ``glVertex2f`` (plus GL_POINTS at the joints with GLUT_STROKE_FONT_DRAW_JOIN_DOTS), then
   ``glTranslatef(advance, 0, 0)``; a newline in glutStrokeString moves back and down one line.
-* Bitmap text calls ``glBitmap`` with freeglut's arguments when the GL module has it; fixedgl.GL
-  has no glBitmap yet, so bitmap text draws nothing there (widths and lengths are still right).
+* Bitmap text calls ``glBitmap`` with freeglut's arguments and unpack state (rows of bytes,
+  alignment 1, set inside glPushClientAttrib as freeglut does).
 
 A font argument is one of the handles below (what ``GLUT_BITMAP_HELVETICA_18`` & co. are), or
 the small integers freeglut uses for them on Windows (0 = GLUT_STROKE_ROMAN ...
@@ -140,6 +140,11 @@ def _codes(string: Any) -> bytes:
 
 # --- bitmap fonts -----------------------------------------------------------------------------------
 
+# The unpack state freeglut sets (inside glPushClientAttrib) to draw its tightly packed glyph rows.
+GLYPH_UNPACK = ((gl.GL_UNPACK_SWAP_BYTES, 0), (gl.GL_UNPACK_LSB_FIRST, 0), (gl.GL_UNPACK_ROW_LENGTH, 0),
+                (gl.GL_UNPACK_SKIP_ROWS, 0), (gl.GL_UNPACK_SKIP_PIXELS, 0), (gl.GL_UNPACK_ALIGNMENT, 1))
+
+
 def _draw_bitmap(gl_: Any, font: BitmapFont, code: int) -> float:
     width = font.widths[code]
     glyph = font.glyphs[code]
@@ -147,12 +152,16 @@ def _draw_bitmap(gl_: Any, font: BitmapFont, code: int) -> float:
         return 0.0
     draw = getattr(gl_, "glBitmap", None)
     if draw is not None:
+        gl_.glPushClientAttrib(gl.GL_CLIENT_PIXEL_STORE_BIT)
+        for pname, value in GLYPH_UNPACK:
+            gl_.glPixelStorei(pname, value)
         draw(width, font.height, font.xorig, font.yorig, float(width), 0.0, glyph)
+        gl_.glPopClientAttrib()
     return float(width)
 
 
 def glutBitmapCharacter(font: Any, character: Any) -> None:
-    """Draw one character at the raster position and advance it (needs glBitmap, see above)."""
+    """Draw one character at the raster position and advance it."""
     win.require_init("glutBitmapCharacter")
     found, code = bitmap_font(font), _code(character)
     if found is None or not 1 <= code < 256:
