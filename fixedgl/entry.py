@@ -8,7 +8,9 @@ Implementations stay plain functions of ``(ctx, *args)``.
 
 from __future__ import annotations
 
+import array
 import copy
+import ctypes
 import functools
 import inspect
 from collections.abc import Callable
@@ -27,8 +29,10 @@ def _frozen(value: Any) -> Any:
     """An argument as it is when the command is compiled (later edits by the caller don't leak in)."""
     if isinstance(value, np.ndarray):
         return value.copy()
-    if isinstance(value, (list, dict, bytearray)):
+    if isinstance(value, (list, dict, bytearray, array.array)):
         return copy.deepcopy(value)
+    if isinstance(value, ctypes.Array):
+        return type(value).from_buffer_copy(value)
     return value
 
 

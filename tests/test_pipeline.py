@@ -405,3 +405,20 @@ def test_rect_is_one_quad_like_mesa():
     _, records = feedback(lambda: gl.glRectf(-0.5, -0.5, 0.5, 0.5))
     assert [int(r[0]) for r in records] == [T, T]
     np.testing.assert_allclose([v.vertex[:2] for v in records[0][1:]], [[25, 25], [75, 25], [25, 75]])
+
+
+def test_lists_record_ctypes_and_array_arguments_as_they_were():
+    import array
+    import ctypes
+
+    fixedgl.make_current(fixedgl.Context(8, 8))
+    color = (ctypes.c_float * 4)(0.25, 0.5, 0.75, 1.0)
+    normal = array.array("f", (0.0, 1.0, 0.0))
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glColor4fv(color)
+    gl.glNormal3fv(normal)
+    gl.glEndList()
+    color[0], normal[1] = 0.0, -1.0  # edits after compiling do not reach the list
+    gl.glCallList(1)
+    assert np.allclose(gl.glGetFloatv(gl.GL_CURRENT_COLOR), (0.25, 0.5, 0.75, 1.0))
+    assert np.allclose(gl.glGetFloatv(gl.GL_CURRENT_NORMAL), (0.0, 1.0, 0.0))
