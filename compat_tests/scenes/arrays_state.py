@@ -286,6 +286,13 @@ BUFFER_ERRORS: dict[str, Call] = {
     "parameter-no-buffer": lambda gl: gl.glGetBufferParameteriv(gl.GL_ARRAY_BUFFER, gl.GL_BUFFER_SIZE)
                                       and None,
     "delete-negative": lambda gl: gl.glDeleteBuffers(-1, [1]),
+    "map-empty": lambda gl: (gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 2),
+                             gl.glMapBuffer(gl.GL_ARRAY_BUFFER, gl.GL_READ_ONLY)) and None,
+    "map-zero-size-store": lambda gl: (gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 2),
+                                       gl.glBufferData(gl.GL_ARRAY_BUFFER, 0, None, gl.GL_STATIC_DRAW),
+                                       gl.glMapBuffer(gl.GL_ARRAY_BUFFER, gl.GL_READ_ONLY)) and None,
+    "subdata-empty-at-end": _with_buffer(lambda gl: gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 16, 0,
+                                                                       np.zeros(0, np.uint8))),
 }
 for _suffix, _call in BUFFER_ERRORS.items():
     add_scene(f"buffers-error-{_suffix}", after(_call, _buffer_errors_state))

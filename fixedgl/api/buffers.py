@@ -159,6 +159,8 @@ def glMapBuffer(ctx: Context, target: int, access: int) -> int | None:
         raise invalid_enum(f"glMapBuffer: {access!r} is not GL_READ_ONLY, GL_WRITE_ONLY or GL_READ_WRITE")
     if buffer.mapped:
         raise invalid_operation("glMapBuffer: the buffer is already mapped")
+    if buffer.size == 0:
+        raise invalid_operation("glMapBuffer: the buffer has no bytes to map")  # as Mesa
     buffer.mapped_access = convert.named(access, ACCESSES)
     return buffer.address
 
