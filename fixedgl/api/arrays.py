@@ -1,9 +1,15 @@
-"""Vertex arrays: gl*Pointer, glEnable/DisableClientState, glDrawArrays, glDrawElements,
-glDrawRangeElements, glArrayElement, glInterleavedArrays (GL 2.1 section 2.8).
+"""Vertex arrays: gl*Pointer (vertex, normal, color, secondary color, fog coordinate, index,
+texture coordinate, edge flag), glEnable/DisableClientState, glGetPointerv, glDrawArrays,
+glDrawElements, glDrawRangeElements, glMultiDrawArrays, glMultiDrawElements, glArrayElement,
+glInterleavedArrays (GL 2.1 sections 2.8, 2.9.1), and the arrays' glGet state.
 
-A draw reads the enabled arrays for all its vertices at once and runs them through the pipeline
-as one batch. Inside a display list being compiled the arrays are read at compile time, as GL
-specifies, and the list keeps the vertices.
+With a buffer bound to GL_ARRAY_BUFFER at a gl*Pointer call, the pointer is a byte offset into
+that buffer (None, an int, a ctypes c_void_p, as PyOpenGL passes one); with one bound to
+GL_ELEMENT_ARRAY_BUFFER, glDrawElements' indices are. A draw reads the enabled arrays for all its
+vertices at once and runs them through the pipeline as one batch. Inside a display list being
+compiled the arrays are read at compile time, as GL specifies, and the list keeps the vertices.
+The fog coordinate and index arrays are state (and set the current values through
+glArrayElement); vertices do not carry them to the pipeline.
 """
 
 from __future__ import annotations
