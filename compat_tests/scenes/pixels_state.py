@@ -611,3 +611,38 @@ def _fog_coordinate_distance(gl: GLModule) -> Any:
 
 
 register("raster_pos-distance", _fog_coordinate_distance, **POSITION_TOLERANCE)
+
+
+def _lit_transformed(gl: GLModule) -> Any:
+    """A lit raster position under a modelview that moves it, with a positional spot light, local
+    viewer, specular and separate specular: eye-space lighting of the transformed point."""
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT1)
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (0.5, 1.0, 2.0, 1.0))
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (0.75, 0.5, 0.25, 1.0))
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_LINEAR_ATTENUATION, 0.25)
+    gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPOT_DIRECTION, (0.0, -0.5, -1.0))
+    gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 60.0)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 1)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.5, 0.5, 0.5, 1.0))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 8.0)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glFrustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTranslatef(0.25, -0.25, -3.0)
+    gl.glRotatef(40.0, 1.0, 1.0, 0.0)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    found = {}
+    for model in ("GL_SINGLE_COLOR", "GL_SEPARATE_SPECULAR_COLOR"):
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, getattr(gl, model))
+        gl.glRasterPos3f(0.25, 0.5, 0.25)
+        found[model] = raster_state(gl)
+    found["errors"] = errors(gl)
+    return found
+
+
+register("raster_pos-lighting-transformed", _lit_transformed, **POSITION_TOLERANCE, mesa_divergence=(
+    "Mesa 22.3 lights the raster position at its object coordinates taken as eye coordinates "
+    "(shade_rastpos is given vObj): its colors are exactly fixedgl's evaluator at that point; GL 2.1 "
+    "section 2.13 lights the transformed point, as fixedgl does"))
