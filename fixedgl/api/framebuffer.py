@@ -3,10 +3,10 @@ glScissor, glBlendFunc[Separate], glBlendEquation[Separate], glBlendColor, glLog
 glReadBuffer, glIndexMask, glClearIndex, glSampleCoverage, glPointSize, glLineWidth,
 glPixelStore*, glFlush, glFinish.
 
-The context is single-buffered with one RGBA color buffer; the buffers glDrawBuffer and
-glReadBuffer accept are those Mesa's OSMesa context accepts (its framebuffer has front-left and
-back-left color buffers; fixedgl draws every one of them into its color buffer), the stereo
-right and aux buffers are GL_INVALID_OPERATION. Color index state (glIndexMask, glClearIndex) is
+The window has one RGBA color buffer (single-buffered unless ``Context(double_buffered=True)``);
+the buffers glDrawBuffer and glReadBuffer accept are those Mesa's OSMesa context accepts (its
+framebuffer has front-left and back-left color buffers, which are one buffer, as fixedgl's), the
+stereo right and aux buffers are GL_INVALID_OPERATION. Color index state (glIndexMask, glClearIndex) is
 kept and queried as an RGBA context keeps it; it changes no pixel. glSampleCoverage is state only
 (the framebuffer has no sample buffers).
 
