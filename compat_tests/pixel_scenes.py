@@ -928,3 +928,38 @@ def pixel_rectangles_in_display_lists(gl: GLModule) -> None:
         gl.glRasterPos2i(70, 6 + 30 * k)
         gl.glCallList(base + 1)
     gl.glPixelZoom(1.0, 1.0)
+
+
+@pixel_scene()
+def textured_pixel_rectangles(gl: GLModule) -> None:
+    """With GL_TEXTURE_2D on, glDrawPixels, glCopyPixels and glBitmap fragments take the texel at
+    the raster position's texture coordinates through the texture environment (MODULATE, then
+    REPLACE). The bitmaps share one coordinate: Mesa draws cached bitmaps with the coordinate of
+    the moment it flushes them."""
+    clear(gl, (0.0, 0.0, 0.0, 1.0))
+    ortho(gl)
+    texture(gl, checkerboard(2, ((255, 60, 60), (60, 120, 255))), "GL_RGB")
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    image = _gradient(24, 24, 3)
+    for k, (s, t) in enumerate(((0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75))):
+        gl.glTexCoord2f(s, t)
+        gl.glRasterPos2i(4 + 30 * k, 4)
+        gl.glDrawPixels(24, 24, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glTexCoord4f(1.5, 0.5, 0.0, 2.0)  # q divides: (0.75, 0.25)
+    gl.glRasterPos2i(4, 34)
+    gl.glCopyPixels(4, 4, 24, 24, gl.GL_COLOR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glTexCoord2f(0.25, 0.75)
+    gl.glRasterPos2i(34, 34)
+    gl.glDrawPixels(24, 24, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glTexCoord2f(0.75, 0.25)
+    gl.glColor3f(1.0, 1.0, 0.5)
+    gl.glRasterPos2i(64, 34)
+    gl.glDrawPixels(24, 24, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, np.full((24, 24), 0.5, dtype=np.float32))
+    for row in range(3):
+        gl.glRasterPos2i(8, 70 + 16 * row)
+        for _ in range(10):
+            gl.glBitmap(8, 13, 0.0, 0.0, 11.0, 0.0, GLYPH_A)

@@ -323,7 +323,7 @@ def glCopyPixels(ctx: Context, x: int, y: int, width: int, height: int, type: in
     destination = _rounded_position(ctx)
     if type == gl.GL_COLOR:
         rgba = pixel_ops.transfer_color(framebuffer.read_color(x, y, width, height) / 255.0, transfer, maps)
-        rectangles.draw_colors(ctx, *destination, raster.position[2], rgba, zoom)
+        rectangles.draw_colors(ctx, *destination, raster.position[2], rgba, zoom, textured=False)
     elif type == gl.GL_DEPTH:
         depth = pixel_ops.transfer_depth(framebuffer.read_depth(x, y, width, height), transfer)
         rectangles.draw_depths(ctx, *destination, depth, raster.color, zoom)

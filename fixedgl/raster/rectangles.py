@@ -5,6 +5,10 @@ the same per-fragment operations as primitives (:func:`fixedgl.raster.fragments.
 test, depth test, blending, masks), cut to the scissor box here as the rasterizers cut theirs.
 Image pixel (i, j) under zoom (zx, zy) covers the window rectangle from (x + zx i, y + zy j) to
 (x + zx (i + 1), y + zy (j + 1)); the fragments are the pixels whose centers lie inside it.
+Color images of glDrawPixels and bitmaps are textured (GL_TEXTURE_2D of unit 0) at the raster
+position's texture coordinates, one texel for the whole rectangle, as Mesa does; depth images and
+glCopyPixels' fragments are not (GL 2.1 textures them too; Mesa does not), and none are fogged
+(nor by Mesa).
 Stencil indices bypass the fragment operations: they are written through the stencil write mask.
 """
 
@@ -14,9 +18,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from fixedgl.raster.fragments import Fragments, write
+from fixedgl.raster.fragments import Fragments, active_texture, write
 from fixedgl.raster.framebuffer import Rect
 from fixedgl.raster.rasterizer import Rasterizer
+from fixedgl.raster.textures import apply_env, sample
 
 if TYPE_CHECKING:
     from fixedgl.context import Context
@@ -53,28 +58,45 @@ def _rasterizer(ctx: Context) -> Rasterizer | None:
     return raster if isinstance(raster, Rasterizer) else None
 
 
+def _textured(ctx: Context, colors: np.ndarray) -> np.ndarray:
+    """``colors`` through the texture environment with the texel at the raster position's
+    texture coordinates (unchanged when texturing is off)."""
+    texture = active_texture(ctx)
+    if texture is None:
+        return colors
+    s, t, _, q = ctx.raster_position.texture_coords
+    q = q if q != 0 else 1.0
+    texel = sample(texture, np.array([s / q]), np.array([t / q]), None)
+    env = ctx.texture_units[0].env
+    return apply_env(env.mode, texture.levels[0].base_format, colors,
+                     np.broadcast_to(texel, colors.shape), env.color)
+
+
 def _write(ctx: Context, raster: Rasterizer, wx: np.ndarray, wy: np.ndarray, z: np.ndarray,
-           colors: np.ndarray) -> None:
+           colors: np.ndarray, textured: bool = True) -> None:
     if len(wx) == 0:
         return
+    colors = np.ascontiguousarray(colors, dtype=np.float32)
+    if textured:
+        colors = _textured(ctx, colors)
     fragments = Fragments(wx, wy, z, np.zeros(len(wx), dtype=np.intp), weights=np.ones((len(wx), 1)))
     write(ctx, raster.framebuffer, fragments, np.asarray(colors, dtype=np.float32))
 
 
 def draw_colors(ctx: Context, x: int, y: int, z: float, rgba: np.ndarray,
-                zoom: tuple[float, float]) -> None:
+                zoom: tuple[float, float], textured: bool = True) -> None:
     """Fragments of an (h, w, 4) RGBA image (rows bottom first) with its lower left corner at
-    window (x, y), all at window depth ``z``."""
+    window (x, y), all at window depth ``z`` (``textured``: through the texture environment)."""
     raster = _rasterizer(ctx)
     if raster is None:
         return
     height, width = rgba.shape[:2]
     wx, wy, si, sj = _grid(raster.region(), x, y, width, height, zoom)
-    _write(ctx, raster, wx, wy, np.full(len(wx), z), rgba[sj, si])
+    _write(ctx, raster, wx, wy, np.full(len(wx), z), rgba[sj, si], textured)
 
 
 def draw_depths(ctx: Context, x: int, y: int, depth: np.ndarray, color: tuple[float, ...],
-                zoom: tuple[float, float]) -> None:
+                zoom: tuple[float, float], textured: bool = False) -> None:
     """Fragments of an (h, w) image of window depths in [0, 1], colored ``color``."""
     raster = _rasterizer(ctx)
     if raster is None:
@@ -82,7 +104,7 @@ def draw_depths(ctx: Context, x: int, y: int, depth: np.ndarray, color: tuple[fl
     height, width = depth.shape
     wx, wy, si, sj = _grid(raster.region(), x, y, width, height, zoom)
     colors = np.broadcast_to(np.clip(np.asarray(color, dtype=np.float32), 0.0, 1.0), (len(wx), 4))
-    _write(ctx, raster, wx, wy, depth[sj, si], colors)
+    _write(ctx, raster, wx, wy, depth[sj, si], colors, textured)
 
 
 def draw_stencils(ctx: Context, x: int, y: int, stencil: np.ndarray, zoom: tuple[float, float]) -> None:
