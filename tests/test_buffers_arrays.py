@@ -215,3 +215,22 @@ def test_deleting_the_active_query_ends_it():
     gl.glDeleteQueries(1, [name])
     assert gl.glGetQueryiv(gl.GL_SAMPLES_PASSED, gl.GL_CURRENT_QUERY) == 0
     assert not gl.glIsQuery(name)
+
+
+def test_buffer_data_through_ctypes_pointers_reads_size_bytes_at_the_address():
+    """PyOpenGL's idiom glBufferData(target, size, ArrayDatatype.voidDataPointer(a), usage), and
+    POINTER(T) / c_void_p for glBufferSubData and glGetBufferSubData, read and write as C would."""
+    import ctypes
+
+    fixedgl.make_current(fixedgl.Context(8, 8))
+    values = np.arange(12, dtype=np.float32)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, int(gl.glGenBuffers(1)))
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, values.nbytes, values.ctypes.data_as(ctypes.c_void_p),
+                    gl.GL_STATIC_DRAW)
+    replacement = (ctypes.c_float * 2)(7, 8)
+    gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 8, 8, ctypes.cast(replacement, ctypes.POINTER(ctypes.c_float)))
+    out = np.zeros(4, np.float32)
+    gl.glGetBufferSubData(gl.GL_ARRAY_BUFFER, 0, 16, out.ctypes.data_as(ctypes.c_void_p))
+    assert out.tolist() == [0, 1, 7, 8]
+    with pytest.raises(TypeError):
+        gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 0, 4, ctypes.c_void_p(None))  # a null pointer

@@ -99,8 +99,10 @@ def glBufferData(ctx: Context, target: int, size: Any, data: Any = None, usage: 
     if usage is None:
         size, data, usage = None, size, data
     buffer = bound_buffer(ctx, "glBufferData", target)
-    raw = None if data is None else as_bytes("glBufferData", data, np.dtype(np.uint8))
-    count = len(raw) if size is None else convert.integer("glBufferData", size)
+    count = None if size is None else convert.integer("glBufferData", size)
+    raw = None if data is None else as_bytes("glBufferData", data, np.dtype(np.uint8),
+                                             None if count is None or count < 0 else count)
+    count = len(raw) if count is None else count
     if count < 0:
         raise invalid_value(f"glBufferData: negative size {count}")
     if usage not in USAGES:
@@ -131,7 +133,8 @@ def glBufferSubData(ctx: Context, target: int, offset: Any, size: Any = None, da
     if data is None:
         size, data = None, size
     buffer = bound_buffer(ctx, "glBufferSubData", target)
-    raw = as_bytes("glBufferSubData", data, np.dtype(np.uint8))
+    wanted = None if size is None else max(convert.integer("glBufferSubData", size), 0)
+    raw = as_bytes("glBufferSubData", data, np.dtype(np.uint8), wanted)
     start, count = _range("glBufferSubData", buffer, offset, len(raw) if size is None else size)
     if len(raw) < count:
         raise ValueError(f"glBufferSubData: {count} bytes requested, {len(raw)} given")
@@ -146,7 +149,7 @@ def glGetBufferSubData(ctx: Context, target: int, offset: Any, size: Any, data: 
     start, count = _range("glGetBufferSubData", buffer, offset, size)
     result = buffer.data[start:start + count].copy()
     if data is not None:
-        as_bytes("glGetBufferSubData", data, np.dtype(np.uint8))[:count] = result
+        as_bytes("glGetBufferSubData", data, np.dtype(np.uint8), count)[:count] = result
     return result
 
 

@@ -102,8 +102,15 @@ def _is_range(indices: np.ndarray) -> bool:
         np.all(np.diff(indices) == 1))
 
 
-def as_bytes(call: str, data: Any, dtype: np.dtype) -> np.ndarray:
-    """The caller's array as a uint8 view; lists and scalars are converted to ``dtype`` first."""
+def as_bytes(call: str, data: Any, dtype: np.dtype, size: int | None = None) -> np.ndarray:
+    """The caller's array as a uint8 view; lists and scalars are converted to ``dtype`` first.
+    A ctypes pointer (``c_void_p``, ``ArrayDatatype.voidDataPointer``, ``POINTER(T)``) is read
+    as C reads it: ``size`` bytes at its address."""
+    if isinstance(data, (ctypes.c_void_p, ctypes._Pointer)):  # noqa: SLF001 - ctypes' pointer base
+        address = ctypes.cast(data, ctypes.c_void_p).value
+        if not address or size is None:
+            raise TypeError(f"{call}: a pointer needs a size and a non-null address, got {data!r}")
+        return np.frombuffer((ctypes.c_ubyte * size).from_address(address), dtype=np.uint8)
     if isinstance(data, (bytes, bytearray, memoryview)):
         return np.frombuffer(data, dtype=np.uint8)
     if isinstance(data, np.ndarray):
