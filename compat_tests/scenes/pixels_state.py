@@ -15,6 +15,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
+
 from compat_tests.mesa import GLModule, add_scene
 from compat_tests.scenes.capture import compare_captures, feedback, on_mesa, selection
 from compat_tests.scenes.common import GETTERS, errors, get
@@ -646,3 +648,27 @@ register("raster_pos-lighting-transformed", _lit_transformed, **POSITION_TOLERAN
     "Mesa 22.3 lights the raster position at its object coordinates taken as eye coordinates "
     "(shade_rastpos is given vObj): its colors are exactly fixedgl's evaluator at that point; GL 2.1 "
     "section 2.13 lights the transformed point, as fixedgl does"))
+
+
+def _read_into_arrays(gl: GLModule) -> Any:
+    """glReadPixels into an array given: written through the pack row length, skips, alignment."""
+    _frame(gl)
+    found = {}
+    for name, modes, format, type, dtype in (
+            ("rgb_bytes", (8, 5, 1, 1), "GL_RGB", "GL_UNSIGNED_BYTE", np.uint8),
+            ("rgba_floats", (4, 6, 2, 0), "GL_RGBA", "GL_FLOAT", np.float32),
+            ("depth_shorts", (2, 3, 0, 1), "GL_DEPTH_COMPONENT", "GL_UNSIGNED_SHORT", np.uint16),
+            ("packed_565", (8, 0, 1, 2), "GL_RGB", "GL_UNSIGNED_SHORT_5_6_5", np.uint16)):
+        alignment, row_length, skip_pixels, skip_rows = modes
+        gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, alignment)
+        gl.glPixelStorei(gl.GL_PACK_ROW_LENGTH, row_length)
+        gl.glPixelStorei(gl.GL_PACK_SKIP_PIXELS, skip_pixels)
+        gl.glPixelStorei(gl.GL_PACK_SKIP_ROWS, skip_rows)
+        array = np.zeros(256, dtype=dtype)
+        gl.glReadPixels(0, 0, 3, 2, getattr(gl, format), getattr(gl, type), array)
+        found[name] = array.tolist()
+    found["errors"] = errors(gl)
+    return found
+
+
+register("read-into_array", _read_into_arrays)

@@ -13,7 +13,9 @@ glReadPixels returns what PyOpenGL returns by default: ``bytes`` for GL_UNSIGNED
 (``OpenGL.UNSIGNED_BYTE_IMAGES_AS_STRING``), otherwise a numpy array of shape
 (width, height[, components]) holding the rows bottom first in C order (PyOpenGL's layout:
 reshape to (height, width, components) for an image; packed types give one value per pixel).
-Like PyOpenGL it sets GL_PACK_ALIGNMENT to 1 first, so rows are tightly packed.
+Like PyOpenGL it sets GL_PACK_ALIGNMENT to 1 first when it makes the result, so rows are tightly
+packed; into an ``array`` given it writes through the pack modes (row length, skips, alignment), as
+GL writes through a pointer.
 """
 
 from __future__ import annotations
@@ -367,12 +369,14 @@ def _read_pixels(ctx: Context, x: int, y: int, width: int, height: int, format: 
     if format in pixel_ops.FORMATS and ctx.read_buffer == gl.GL_NONE:
         raise invalid_operation(f"{call}: the read buffer is GL_NONE")
     data = _read_data(ctx, x, y, width, height, format, type)
-    if array is not None:
-        target = np.asarray(array)
-        flat = np.ascontiguousarray(data).reshape(-1)
-        if target.size < flat.size:
-            raise ValueError(f"{call}: the array holds {target.size} values, {flat.size} needed")
-        target.reshape(-1)[:flat.size] = flat
+    if array is not None and type != gl.GL_BITMAP:
+        pixel_ops.pack_into(call, data, ctx.pixel_store, array)
+        return array
+    if array is not None:  # bitmap rows, tightly packed
+        target = np.asarray(array).reshape(-1).view(np.uint8)
+        if target.size < data.size:
+            raise ValueError(f"{call}: the array holds {target.size} bytes, {data.size} needed")
+        target[:data.size] = data.reshape(-1)
         return array
     ctx.pixel_store = replace(ctx.pixel_store, pack_alignment=1)  # as PyOpenGL's SetupPixelRead
     if type == gl.GL_BITMAP:  # PyOpenGL's array has a byte per pixel; GL fills the first bytes

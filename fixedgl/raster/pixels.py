@@ -139,6 +139,33 @@ def _row_stride(elements_per_row: int, size: int, alignment: int) -> int:
     return row if size >= alignment else alignment * -(-row // alignment)
 
 
+def byte_layout(width: int, height: int, per_group: int, size: int, row_length: int, skip_rows: int,
+                skip_pixels: int, alignment: int) -> np.ndarray:
+    """(height, width * per_group * size) offsets of an image's bytes in client memory, rows first
+    (GL 2.1 section 3.6.4's row length, skips and alignment; packing uses the same layout)."""
+    stride = _row_stride(per_group * (row_length or width), size, alignment)
+    first = skip_rows * stride + skip_pixels * per_group * size
+    return first + np.arange(height)[:, None] * stride + np.arange(width * per_group * size)[None, :]
+
+
+def pack_into(call: str, data: np.ndarray, store: PixelStoreState, target: Any) -> None:
+    """Write (h, w[, n]) client values into the numpy array ``target``'s memory through the pack
+    row length, skips and alignment, as glReadPixels writes through a pointer."""
+    height, width = data.shape[:2]
+    per_group = 1 if data.ndim == 2 else data.shape[2]
+    if not isinstance(target, np.ndarray) or not target.flags.c_contiguous or not target.flags.writeable:
+        raise TypeError(f"{call}: the array to read into must be a writable contiguous numpy array")
+    raw = target.reshape(-1).view(np.uint8)
+    if width == 0 or height == 0:
+        return
+    index = byte_layout(width, height, per_group, data.dtype.itemsize, store.pack_row_length,
+                        store.pack_skip_rows, store.pack_skip_pixels, store.pack_alignment)
+    if raw.size <= index.max():
+        raise ValueError(f"{call}: the array holds {raw.size} bytes, {index.max() + 1} needed with "
+                         f"these pack modes")
+    raw[index.reshape(-1)] = np.ascontiguousarray(data).reshape(-1).view(np.uint8)
+
+
 def unpack_groups(call: str, pixels: Any, width: int, height: int, format: int, type: int,
                   store: PixelStoreState) -> np.ndarray:
     """Client pixel data as (height, width, components) float64, first row first: for base
@@ -165,14 +192,11 @@ def unpack_groups(call: str, pixels: Any, width: int, height: int, format: int, 
     dtype = element_type(type)
     per_group = 1 if packed else components
     raw = _raw_bytes(call, pixels, dtype)
-    size = dtype.itemsize
-    stride = _row_stride(per_group * row_length, size, alignment)
-    first = store.unpack_skip_rows * stride + store.unpack_skip_pixels * per_group * size
-    needed = first + (height - 1) * stride + width * per_group * size
-    if raw.size < needed:
-        raise ValueError(f"{call}: {width}x{height} pixels need {needed} bytes of data with this "
-                         f"format, type and unpack state; got {raw.size}")
-    index = first + np.arange(height)[:, None] * stride + np.arange(width * per_group * size)[None, :]
+    index = byte_layout(width, height, per_group, dtype.itemsize, row_length, store.unpack_skip_rows,
+                        store.unpack_skip_pixels, alignment)
+    if raw.size <= index.max():
+        raise ValueError(f"{call}: {width}x{height} pixels need {index.max() + 1} bytes of data with "
+                         f"this format, type and unpack state; got {raw.size}")
     values = raw[index].view(dtype).reshape(height, width, per_group)
     if not packed:
         return values.astype(np.float64)
