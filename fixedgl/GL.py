@@ -32,6 +32,7 @@ from fixedgl.api.render_mode import *
 from fixedgl.api.strings import *
 from fixedgl.api.textures import *
 from fixedgl.api.texture_images import *
+from fixedgl.api.compressed_textures import *
 from fixedgl.api.multitexture import *
 from fixedgl.api.texgen import *
 from fixedgl.api.viewport import *

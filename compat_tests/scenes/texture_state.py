@@ -678,3 +678,109 @@ def images_int32(gl: GLModule) -> Any:
 
 
 add_scene("texture_state-images_int32", images_int32)
+
+
+# --- compressed textures -------------------------------------------------------------------------
+
+DXT1 = 0x83F0  # GL_COMPRESSED_RGB_S3TC_DXT1_EXT
+DXT5 = 0x83F3
+LEVEL_PNAMES_COMPRESSED = (*LEVEL_PNAMES, "GL_TEXTURE_COMPRESSED_IMAGE_SIZE")
+
+
+def compressed_level(gl: GLModule, target: str = "GL_TEXTURE_2D", level: int = 0) -> dict[str, Any]:
+    t = _e(gl, target)
+    return {p: gl.glGetTexLevelParameteriv(t, level, _e(gl, p)) for p in LEVEL_PNAMES_COMPRESSED}
+
+
+def _blocks(count: int, start: int = 0) -> Any:
+    return (np.arange(count, dtype=np.int64) + start).astype(np.uint8)
+
+
+def compressed_blocks(gl: GLModule, size: int) -> list[int]:
+    out = np.zeros(size, dtype=np.uint8)
+    gl.glGetCompressedTexImage(gl.GL_TEXTURE_2D, 0, out)
+    return [int(v) for v in out]
+
+
+def compressed(gl: GLModule) -> Any:
+    out: dict[str, Any] = {"formats": [get(gl, "GL_NUM_COMPRESSED_TEXTURE_FORMATS", "glGetIntegerv"),
+                                       get(gl, "GL_COMPRESSED_TEXTURE_FORMATS", "glGetIntegerv")]}
+    for internal, width, height, size in ((0x86B0, 8, 4, 16), (0x86B1, 4, 4, 16), (DXT1, 5, 3, 16),
+                                          (0x83F1, 4, 4, 8), (0x83F2, 4, 8, 32), (DXT5, 4, 4, 16),
+                                          (0x9274, 4, 4, 8), (0x9278, 4, 4, 16), (0x9270, 4, 4, 8),
+                                          (0x9272, 4, 4, 16), (0x9271, 4, 4, 8), (0x9273, 4, 4, 16),
+                                          (0x9276, 4, 4, 8)):
+        gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, internal, width, height, 0, _blocks(size))
+        out[hex(internal)] = {"errors": errors(gl), "level": compressed_level(gl),
+                              "blocks": compressed_blocks(gl, size)}
+    gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, DXT1, 8, 8, 0, _blocks(32))
+    gl.glCompressedTexSubImage2D(gl.GL_TEXTURE_2D, 0, 4, 4, 4, 4, DXT1, _blocks(8, 200))
+    out["sub"] = {"errors": errors(gl), "blocks": compressed_blocks(gl, 32)}
+    gl.glCompressedTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 4, 8, 4, DXT1, _blocks(16, 100))
+    out["sub_row"] = {"errors": errors(gl), "blocks": compressed_blocks(gl, 32)}
+    gl.glCompressedTexImage2D(gl.GL_PROXY_TEXTURE_2D, 0, DXT5, 16, 16, 0, _blocks(256))
+    out["proxy"] = {"errors": errors(gl), "level": level_state(gl, "GL_PROXY_TEXTURE_2D")}
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, 3)
+    gl.glCompressedTexImage2D(gl.GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, 1, DXT5, 4, 4, 0, _blocks(16))
+    out["cube"] = {"errors": errors(gl), "level": compressed_level(gl, "GL_TEXTURE_CUBE_MAP_NEGATIVE_Z", 1)}
+    return out
+
+
+add_scene("texture_state-compressed", compressed)
+
+COMPRESSED_ERRORS: dict[str, Call] = {
+    "size": lambda gl: gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, DXT1, 4, 4, 0, _blocks(7)),
+    "uncompressed_format": lambda gl: gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0,
+                                                                 _blocks(64)),
+    "generic_format": lambda gl: gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_COMPRESSED_RGB, 4, 4, 0,
+                                                            _blocks(8)),
+    "border": lambda gl: gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, DXT1, 4, 4, 1, _blocks(8)),
+    "negative": lambda gl: gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, DXT1, -4, 4, 0, _blocks(8)),
+    "level": lambda gl: gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 15, DXT1, 1, 1, 0, _blocks(8)),
+    "1d": lambda gl: gl.glCompressedTexImage1D(gl.GL_TEXTURE_1D, 0, DXT1, 4, 0, _blocks(8)),
+    "3d": lambda gl: gl.glCompressedTexImage3D(gl.GL_TEXTURE_3D, 0, DXT1, 4, 4, 1, 0, _blocks(8)),
+    "2d_on_1d_target": lambda gl: gl.glCompressedTexImage2D(gl.GL_TEXTURE_1D, 0, DXT1, 4, 4, 0, _blocks(8)),
+    "sub_misaligned": lambda gl: gl.glCompressedTexSubImage2D(gl.GL_TEXTURE_2D, 0, 2, 0, 4, 4, DXT1,
+                                                               _blocks(8)),
+    "sub_other_format": lambda gl: gl.glCompressedTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 4, 4, DXT5,
+                                                                 _blocks(16)),
+    "sub_size": lambda gl: gl.glCompressedTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 4, 4, DXT1, _blocks(9)),
+    "sub_outside": lambda gl: gl.glCompressedTexSubImage2D(gl.GL_TEXTURE_2D, 0, 4, 4, 8, 4, DXT1,
+                                                            _blocks(16)),
+    "sub_rgba": lambda gl: gl.glCompressedTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 4, 4, gl.GL_RGBA,
+                                                         _blocks(64)),
+    "sub_1d": lambda gl: gl.glCompressedTexSubImage1D(gl.GL_TEXTURE_1D, 0, 0, 4, DXT1, _blocks(8)),
+    "get_uncompressed": lambda gl: gl.glGetCompressedTexImage(gl.GL_TEXTURE_1D, 0, np.zeros(64, np.uint8)),
+    "get_level": lambda gl: gl.glGetCompressedTexImage(gl.GL_TEXTURE_2D, -1, np.zeros(64, np.uint8)),
+    "size_of_uncompressed": lambda gl: gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_1D, 0,
+                                                                    gl.GL_TEXTURE_COMPRESSED_IMAGE_SIZE),
+}
+
+
+def compressed_errors(gl: GLModule) -> Any:
+    gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, DXT1, 8, 8, 0, _blocks(32))
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl, 2))
+    out = {}
+    for name, call in COMPRESSED_ERRORS.items():
+        call(gl)
+        out[name] = {"errors": errors(gl), "level": compressed_level(gl), "blocks": compressed_blocks(gl, 32)}
+    return out
+
+
+add_scene("texture_state-compressed_errors", compressed_errors)
+
+
+def compressed_read_back(gl: GLModule) -> Any:
+    """glGetTexImage of S3TC textures decodes them (both orders of the endpoint colors)."""
+    rng = np.random.default_rng(7)
+    out = {}
+    for internal, width, height, size in ((DXT1, 8, 4, 16), (0x83F1, 4, 8, 16), (0x83F2, 6, 5, 64),
+                                          (DXT5, 8, 8, 64)):
+        data = rng.integers(0, 256, size, dtype=np.uint8)
+        gl.glCompressedTexImage2D(gl.GL_TEXTURE_2D, 0, internal, width, height, 0, data)
+        out[hex(internal)] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_2D",
+                                                                         formats=("GL_RGBA", "GL_LUMINANCE"))}
+    return out
+
+
+add_scene("texture_state-compressed_read_back", compressed_read_back)

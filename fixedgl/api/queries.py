@@ -22,6 +22,7 @@ from fixedgl.api import accum, fog, framebuffer, hints, pixels, raster_pos, rast
 from fixedgl.api.arrays import QUERIES as ARRAY_QUERIES
 from fixedgl.api.buffers import QUERIES as BUFFER_QUERIES
 from fixedgl.api.client_attrib import QUERIES as CLIENT_ATTRIB_QUERIES
+from fixedgl.api.compressed_textures import QUERIES as COMPRESSED_TEXTURE_QUERIES
 from fixedgl.api.current import QUERIES as CURRENT_QUERIES
 from fixedgl.api.evaluators import QUERIES as EVALUATOR_QUERIES
 from fixedgl.api.multitexture import QUERIES as MULTITEXTURE_QUERIES
@@ -171,7 +172,7 @@ QUERIES: dict[int, tuple[Reader, str]] = {
 AREA_QUERIES: tuple[dict[int, tuple[Reader, str]], ...] = (
     EVALUATOR_QUERIES,
     ARRAY_QUERIES, BUFFER_QUERIES, CLIENT_ATTRIB_QUERIES, CURRENT_QUERIES, TEXTURE_QUERIES,
-    MULTITEXTURE_QUERIES,
+    MULTITEXTURE_QUERIES, COMPRESSED_TEXTURE_QUERIES,
     hints.QUERIES, fog.QUERIES, stencil.QUERIES, accum.QUERIES, framebuffer.QUERIES, rasterization.QUERIES,
     pixels.QUERIES, raster_pos.QUERIES)
 for _table in AREA_QUERIES:

@@ -34,6 +34,7 @@ from fixedgl.raster.state import (
 )
 from fixedgl.raster.textures import (
     BASE_FORMATS,
+    COMPRESSED_FORMATS,
     CUBE_MAP_FACES,
     TextureImage,
     TextureObject,
@@ -79,7 +80,7 @@ def _is_cube(target: int) -> bool:
     return target in CUBE_MAP_FACES or target == gl.GL_PROXY_TEXTURE_CUBE_MAP
 
 
-def _object_target(target: int) -> int:
+def object_target(target: int) -> int:
     """The texture object target an image target belongs to (a face: GL_TEXTURE_CUBE_MAP)."""
     return gl.GL_TEXTURE_CUBE_MAP if target in CUBE_MAP_FACES else int(target)
 
@@ -108,7 +109,7 @@ def _check_internal_format(call: str, internal: int) -> int:
     return base_format
 
 
-def _legal_size(kind: Dimensionality, target: int, level: int, sizes: tuple[int, ...], border: int) -> bool:
+def legal_size(kind: Dimensionality, target: int, level: int, sizes: tuple[int, ...], border: int) -> bool:
     """Whether the sizes (with border) fit at ``level`` (Mesa's _mesa_legal_texture_dimensions)."""
     limit = (kind.max_size >> level) + 2 * border
     if not all(2 * border <= size <= limit for size in sizes):
@@ -117,7 +118,7 @@ def _legal_size(kind: Dimensionality, target: int, level: int, sizes: tuple[int,
 
 
 def _store(ctx: Context, target: int, level: int, image: TextureImage) -> TextureObject:
-    texture = bound_texture(ctx, _object_target(target))
+    texture = bound_texture(ctx, object_target(target))
     texture.images(target)[level] = image
     if level == 0 and texture.params.generate_mipmap and target in (gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D) \
             and image.width and image.height:
@@ -153,7 +154,7 @@ def _tex_image(ctx: Context, kind: Dimensionality, call: str, target: int, level
         raise invalid_value(f"{call}: negative size {sizes}")
     _check_pixel_format(call, format, type)
     base_format = _check_internal_format(call, internal)
-    legal = level < kind.levels and _legal_size(kind, target, level, sizes, border)
+    legal = level < kind.levels and legal_size(kind, target, level, sizes, border)
     width, height, depth = (*sizes, 1, 1)[:3]
     if target in PROXY_TARGETS:
         proxy = TextureImage(width, height, internal, base_format, EMPTY_TEXELS, border, depth) if legal \
@@ -204,7 +205,7 @@ def _sub_image_target(ctx: Context, kind: Dimensionality, call: str, target: int
         raise invalid_enum(f"{call}: {target!r} is not a {kind.dims}D texture image target")
     level = convert.integer(call, level)
     _check_level(call, level, kind.levels)
-    texture = bound_texture(ctx, _object_target(target))
+    texture = bound_texture(ctx, object_target(target))
     image = texture.images(target).get(level)
     if image is None:
         raise invalid_operation(f"{call}: level {level} has no image")
@@ -291,7 +292,7 @@ def _copy_tex_image(ctx: Context, kind: Dimensionality, call: str, target: int, 
     base_format = BASE_FORMATS.get(internal)
     if base_format is None:  # GL_INVALID_ENUM here, as Mesa's copytexture_error_check gives
         raise invalid_enum(f"{call}: {internal!r} is not a color internal format")
-    if not _legal_size(kind, target, level, sizes, border):
+    if not legal_size(kind, target, level, sizes, border):
         raise invalid_value(f"{call}: size {sizes} is not a legal size at level {level}")
     width, height = (*sizes, 1)[:2]
     rgba = _framebuffer_rgba(ctx, x, y, width, height, call)
@@ -428,7 +429,7 @@ def _get_tex_image(ctx: Context, target: int, level: Any, format: int, type: int
     if format == gl.GL_DEPTH_COMPONENT:
         raise invalid_operation(f"{call}: the texture has no depth components")
     _check_pixel_format(call, format, type)
-    image = bound_texture(ctx, _object_target(target)).images(target).get(level)
+    image = bound_texture(ctx, object_target(target)).images(target).get(level)
     if image is None:
         data = np.zeros((0, len(transfer.FORMATS[format])), dtype=transfer.TYPES[type])
         dims: tuple[int, ...] = (0,)
@@ -467,6 +468,9 @@ _BASE_COMPONENTS = {
 }
 def component_sizes(image: TextureImage) -> tuple[int, ...]:
     """The bits of each component (SIZE_PNAMES order) of ``image``'s format, as Mesa reports them."""
+    compressed = COMPRESSED_FORMATS.get(image.internal_format)
+    if compressed is not None:
+        return (*compressed.bits, 0, 0, 0)
     bits = format_bits(image.internal_format)
     present = _BASE_COMPONENTS[image.base_format]
     return tuple(b if has else 0 for b, has in zip((*bits, 0), present))
@@ -484,7 +488,7 @@ def _level_image(ctx: Context, call: str, target: int, level: int) -> TextureIma
     _check_level(call, level, _levels_for(target))
     if target in PROXY_TARGETS:
         return ctx.textures.proxies.get((int(target), level))
-    return bound_texture(ctx, _object_target(target)).images(target).get(level)
+    return bound_texture(ctx, object_target(target)).images(target).get(level)
 
 
 def _level_parameter(ctx: Context, call: str, target: int, level: Any, pname: int) -> int:
@@ -496,10 +500,13 @@ def _level_parameter(ctx: Context, call: str, target: int, level: Any, pname: in
             raise invalid_operation(f"{call}: the image is not compressed")
         return gl.GL_RGBA if pname == gl.GL_TEXTURE_INTERNAL_FORMAT else 0
     if pname == gl.GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
-        raise invalid_operation(f"{call}: the image is not compressed")
+        if image.compressed is None:
+            raise invalid_operation(f"{call}: the image is not compressed")
+        return len(image.compressed)
     values = {gl.GL_TEXTURE_WIDTH: image.width, gl.GL_TEXTURE_HEIGHT: image.height,
               gl.GL_TEXTURE_DEPTH: image.depth, gl.GL_TEXTURE_INTERNAL_FORMAT: image.internal_format,
-              gl.GL_TEXTURE_BORDER: image.border, gl.GL_TEXTURE_COMPRESSED: 0,
+              gl.GL_TEXTURE_BORDER: image.border,
+              gl.GL_TEXTURE_COMPRESSED: int(image.compressed is not None),
               **dict(zip(SIZE_PNAMES, component_sizes(image)))}
     return int(values[pname])
 

@@ -51,6 +51,108 @@ BASE_FORMATS: dict[int, int] = {
                                gl.GL_RGB10_A2, gl.GL_RGBA12, gl.GL_RGBA16)},
 }
 CUBE_MAP_FACES = tuple(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i for i in range(6))
+
+
+@dataclass(frozen=True)
+class CompressedFormat:
+    """A compressed internal format: its blocks, the base format its texels have, and the bits
+    per component Mesa reports (red, green, blue, alpha)."""
+
+    block_width: int
+    block_height: int
+    block_bytes: int
+    base_format: int
+    bits: tuple[int, int, int, int]
+
+    def image_size(self, width: int, height: int, depth: int = 1) -> int:
+        """The bytes of a width x height (x depth) image: whole blocks."""
+        blocks_x = -(-width // self.block_width)
+        blocks_y = -(-height // self.block_height)
+        return blocks_x * blocks_y * depth * self.block_bytes
+
+
+# The compressed formats Mesa llvmpipe lists in GL_COMPRESSED_TEXTURE_FORMATS, in its order, then
+# GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, which it accepts without listing. The S3TC (DXT) formats are
+# decoded (:func:`decode_s3tc`); the FXT1 and ETC2/EAC ones are not (their texels read as zeros).
+COMPRESSED_FORMATS: dict[int, CompressedFormat] = {
+    0x86B0: CompressedFormat(8, 4, 16, gl.GL_RGB, (4, 4, 4, 0)),  # GL_COMPRESSED_RGB_FXT1_3DFX
+    0x86B1: CompressedFormat(8, 4, 16, gl.GL_RGBA, (4, 4, 4, 1)),  # GL_COMPRESSED_RGBA_FXT1_3DFX
+    0x83F0: CompressedFormat(4, 4, 8, gl.GL_RGB, (4, 4, 4, 0)),  # GL_COMPRESSED_RGB_S3TC_DXT1_EXT
+    0x83F2: CompressedFormat(4, 4, 16, gl.GL_RGBA, (4, 4, 4, 4)),  # GL_COMPRESSED_RGBA_S3TC_DXT3_EXT
+    0x83F3: CompressedFormat(4, 4, 16, gl.GL_RGBA, (4, 4, 4, 4)),  # GL_COMPRESSED_RGBA_S3TC_DXT5_EXT
+    0x9274: CompressedFormat(4, 4, 8, gl.GL_RGB, (8, 8, 8, 0)),  # GL_COMPRESSED_RGB8_ETC2
+    0x9278: CompressedFormat(4, 4, 16, gl.GL_RGBA, (8, 8, 8, 8)),  # GL_COMPRESSED_RGBA8_ETC2_EAC
+    0x9270: CompressedFormat(4, 4, 8, gl.GL_RGB, (11, 0, 0, 0)),  # GL_COMPRESSED_R11_EAC
+    0x9272: CompressedFormat(4, 4, 16, gl.GL_RGB, (11, 11, 0, 0)),  # GL_COMPRESSED_RG11_EAC
+    0x9271: CompressedFormat(4, 4, 8, gl.GL_RGB, (11, 0, 0, 0)),  # GL_COMPRESSED_SIGNED_R11_EAC
+    0x9273: CompressedFormat(4, 4, 16, gl.GL_RGB, (11, 11, 0, 0)),  # GL_COMPRESSED_SIGNED_RG11_EAC
+    0x9276: CompressedFormat(4, 4, 8, gl.GL_RGBA, (8, 8, 8, 1)),  # ..._RGB8_PUNCHTHROUGH_ALPHA1_ETC2
+    0x83F1: CompressedFormat(4, 4, 8, gl.GL_RGBA, (4, 4, 4, 4)),  # GL_COMPRESSED_RGBA_S3TC_DXT1_EXT
+}
+LISTED_COMPRESSED_FORMATS = tuple(COMPRESSED_FORMATS)[:12]
+S3TC_FORMATS = {0x83F0: "dxt1_rgb", 0x83F1: "dxt1_rgba", 0x83F2: "dxt3", 0x83F3: "dxt5"}
+
+
+def _expand565(color: np.ndarray) -> np.ndarray:
+    """RGB565 colors as (n, 3) bytes, the bits repeated (Mesa's EXP5TO8 / EXP6TO8)."""
+    r, g, b = (color >> 11) & 0x1F, (color >> 5) & 0x3F, color & 0x1F
+    return np.stack([(r << 3) | (r >> 2), (g << 2) | (g >> 4), (b << 3) | (b >> 2)], axis=-1)
+
+
+def _color_block(block: np.ndarray, four_colors: bool | np.ndarray, alpha_black: bool) -> np.ndarray:
+    """The 16 RGBA bytes of each 8-byte DXT color block (n, 16, 4), as Mesa's s3tc decoder."""
+    words = block.astype(np.int64)
+    c0, c1 = words[:, 0] | (words[:, 1] << 8), words[:, 2] | (words[:, 3] << 8)
+    bits = words[:, 4] | (words[:, 5] << 8) | (words[:, 6] << 16) | (words[:, 7] << 24)
+    e0, e1 = _expand565(c0), _expand565(c1)
+    opaque = np.asarray(four_colors | (c0 > c1))[:, None]  # four colors, else three and black
+    # llvmpipe interpolates in 8 bits: a + ((b - a) * w >> 8) with w = 85, 170; halves round up.
+    third, two_thirds = e0 + (((e1 - e0) * 85) >> 8), e0 + (((e1 - e0) * 170) >> 8)
+    palette = np.stack([e0, e1, np.where(opaque, third, (e0 + e1 + 1) >> 1),
+                        np.where(opaque, two_thirds, 0)], axis=1)  # (n, 4, 3)
+    codes = (bits[:, None] >> (2 * np.arange(16))) & 3
+    rgb = np.take_along_axis(palette, codes[..., None], axis=1)
+    alpha = np.full(codes.shape, 255)
+    if alpha_black:
+        alpha = np.where((codes == 3) & ~opaque, 0, 255)
+    return np.concatenate([rgb, alpha[..., None]], axis=-1)
+
+
+def _dxt5_alpha(block: np.ndarray) -> np.ndarray:
+    a0, a1 = block[:, 0].astype(np.int64), block[:, 1].astype(np.int64)
+    bits = sum(block[:, 2 + k].astype(np.int64) << (8 * k) for k in range(6))
+    codes = (bits[:, None] >> (3 * np.arange(16))) & 7
+    a0, a1 = a0[:, None], a1[:, None]
+    # llvmpipe's 8-bit lerp: a0 + ((a1 - a0) * w >> 8), w = floor(255 * step / 7 or 5).
+    eight = a0 + (((a1 - a0) * ((255 * (codes - 1)) // 7)) >> 8)
+    six = a0 + (((a1 - a0) * ((255 * (codes - 1)) // 5)) >> 8)
+    six = np.where(codes == 6, 0, np.where(codes == 7, 255, six))
+    interpolated = np.where(a0 > a1, eight, six)
+    return np.where(codes == 0, a0, np.where(codes == 1, a1, interpolated))
+
+
+def decode_s3tc(internal_format: int, data: bytes, width: int, height: int) -> np.ndarray | None:
+    """The texels (height, width, 4) float32 of an S3TC image, decoded as Mesa decodes them (None for
+    the other compressed formats)."""
+    kind = S3TC_FORMATS.get(internal_format)
+    if kind is None:
+        return None
+    size = 8 if kind.startswith("dxt1") else 16
+    blocks_x, blocks_y = -(-width // 4), -(-height // 4)
+    raw = np.frombuffer(data, dtype=np.uint8).reshape(blocks_y * blocks_x, size)
+    if kind.startswith("dxt1"):
+        rgba = _color_block(raw, False, kind == "dxt1_rgba")
+    else:
+        rgba = _color_block(raw[:, 8:], True, False)
+        if kind == "dxt3":
+            nibbles = np.stack([raw[:, :8] & 0xF, raw[:, :8] >> 4], axis=-1).reshape(-1, 16).astype(np.int64)
+            rgba[..., 3] = nibbles * 17
+        else:
+            rgba[..., 3] = _dxt5_alpha(raw)
+    texels = rgba.reshape(blocks_y, blocks_x, 4, 4, 4).transpose(0, 2, 1, 3, 4).reshape(
+        blocks_y * 4, blocks_x * 4, 4)[:height, :width]
+    return (texels / 255.0).astype(np.float32)
+
 HAS_COLOR = frozenset({gl.GL_LUMINANCE, gl.GL_LUMINANCE_ALPHA, gl.GL_INTENSITY, gl.GL_RGB, gl.GL_RGBA})
 HAS_ALPHA = frozenset({gl.GL_ALPHA, gl.GL_LUMINANCE_ALPHA, gl.GL_INTENSITY, gl.GL_RGBA})
 
@@ -91,6 +193,7 @@ class TextureImage:
     texels: np.ndarray
     border: int = 0  # only a proxy's image keeps its border (stored images have it stripped)
     depth: int = 1  # 3D images: texels are (depth, height, width, 4)
+    compressed: bytes | None = None  # a compressed image's blocks, as glCompressedTexImage* gave them
 
 
 @dataclass
