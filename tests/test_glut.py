@@ -602,3 +602,18 @@ def test_window_driver_under_xvfb(tmp_path):
     assert ["reshape", 80, 60] in log and log[-1] == ["display", 80, 60]
     assert result["shot"] == [60, 80, 4]                      # what the glfw window showed last
     assert result["top"][:3] == [0, 0, 255] and result["bottom"][:3] == [255, 0, 0]
+
+
+@pytest.mark.parametrize(("mode", "expected"), [
+    # (GL_STENCIL_BITS, GL_ACCUM_RED_BITS, GL_DOUBLEBUFFER, GL_DRAW_BUFFER): what Mesa 22.3 + freeglut
+    # 3.4 under Xvfb give for these display modes (measured).
+    (glut.GLUT_DOUBLE | glut.GLUT_RGB | glut.GLUT_DEPTH, (0, 0, 1, gl.GL_BACK)),
+    (glut.GLUT_SINGLE | glut.GLUT_RGB | glut.GLUT_DEPTH | glut.GLUT_STENCIL | glut.GLUT_ACCUM,
+     (8, 16, 0, gl.GL_FRONT)),
+    (glut.GLUT_RGBA | glut.GLUT_DOUBLE | glut.GLUT_STENCIL, (8, 0, 1, gl.GL_BACK)),
+])
+def test_a_window_has_the_buffers_its_display_mode_asks_for(mode, expected):
+    session(mode=mode)
+    got = tuple(int(gl.glGetIntegerv(p)) for p in (gl.GL_STENCIL_BITS, gl.GL_ACCUM_RED_BITS,
+                                                    gl.GL_DOUBLEBUFFER, gl.GL_DRAW_BUFFER))
+    assert got == expected

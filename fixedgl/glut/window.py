@@ -278,9 +278,12 @@ def resize_framebuffer(window: Window, width: int, height: int) -> None:
         raster.framebuffer = type(raster.framebuffer)(width, height)
 
 
-def new_context(width: int, height: int) -> Context:
-    """The framebuffer of a new window: a fresh fixedgl context of the window's size."""
-    return Context(max(int(width), 1), max(int(height), 1))
+def new_context(width: int, height: int, display_mode: int = 0) -> Context:
+    """The framebuffer of a new window: a fresh fixedgl context of the window's size, with the
+    stencil and accumulation buffers and the double buffering its display mode asks for."""
+    return Context(max(int(width), 1), max(int(height), 1), stencil=bool(display_mode & glut.GLUT_STENCIL),
+                   accum=bool(display_mode & glut.GLUT_ACCUM),
+                   double_buffered=bool(display_mode & glut.GLUT_DOUBLE))
 
 
 # --- glutInit and the initial window settings -----------------------------------------------------
@@ -405,7 +408,7 @@ def deinitialize() -> None:
 def _create(title: str, parent: Window | None, x: int, y: int, width: int, height: int) -> Window:
     window = Window(id=STATE.next_window_id, title=title, x=x, y=y, width=max(width, 1),
                     height=max(height, 1), display_mode=STATE.display_mode,
-                    context=new_context(width, height), parent=parent)
+                    context=new_context(width, height, STATE.display_mode), parent=parent)
     STATE.next_window_id += 1
     STATE.windows[window.id] = window
     if parent is not None:
