@@ -237,8 +237,8 @@ def _feedback(ctx: Context, token: int) -> None:
 
 def _rounded_position(ctx: Context) -> tuple[int, int]:
     """The raster position rounded to the nearest pixel, halves away from zero (C's lroundf)."""
-    x, y = ctx.raster_position.position[:2]
-    return tuple(int(np.sign(v) * np.floor(abs(v) + 0.5)) for v in (x, y))  # type: ignore[return-value]
+    x, y = (int(np.sign(v) * np.floor(abs(v) + 0.5)) for v in ctx.raster_position.position[:2])
+    return x, y
 
 
 @entry_point(record=_record_bitmap)

@@ -10,7 +10,7 @@ range, and the current colors clamped, unlit. Both take their arguments as GLflo
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import replace
 from typing import Any
 
@@ -41,8 +41,13 @@ def coordinates(name: str, size: int, vector_form: bool, args: tuple[Any, ...]) 
     return tuple(convert.as_gl_float(v) for v in values)
 
 
+def _vec4(values: Iterable[float]) -> Vec4:
+    r, g, b, a = (float(v) for v in values)
+    return (r, g, b, a)
+
+
 def _clamped(color: Vec4) -> Vec4:
-    return tuple(min(max(c, 0.0), 1.0) for c in color)  # type: ignore[return-value]
+    return _vec4(min(max(c, 0.0), 1.0) for c in color)
 
 
 def _inside_clip_planes(ctx: Context, eye: np.ndarray) -> bool:
@@ -73,15 +78,13 @@ def set_raster_position(ctx: Context, position: tuple[float, float, float, float
     window = window_coordinates(ctx, clip if w != 0 else np.array([x, y, z, 1.0]))
     if ctx.enabled[gl.GL_LIGHTING]:
         lit = ctx.light(obj[None, :])
-        color = tuple(float(c) for c in lit.primary[0])
-        secondary = tuple(float(c) for c in lit.secondary[0])
+        color, secondary = _vec4(lit.primary[0]), _vec4(lit.secondary[0])
     else:
         color, secondary = ctx.current.color, ctx.current.secondary_color
     texture = ctx.stacks[gl.GL_TEXTURE].top @ np.asarray(ctx.current.texture_coords, dtype=np.float64)
     ctx.raster_position = RasterPositionState(
-        position=(float(window[0]), float(window[1]), float(window[2]), float(w)),
-        distance=_distance(ctx, eye), color=color, secondary_color=secondary,  # type: ignore[arg-type]
-        index=ctx.raster_position.index, texture_coords=tuple(float(t) for t in texture),  # type: ignore[arg-type]
+        position=_vec4((*window[:3], w)), distance=_distance(ctx, eye), color=color,
+        secondary_color=secondary, index=ctx.raster_position.index, texture_coords=_vec4(texture),
         valid=True)
     if ctx.render_mode == gl.GL_SELECT:
         note_hit(ctx, np.array([window[2]]))
@@ -102,7 +105,7 @@ def set_window_position(ctx: Context, x: float, y: float, z: float) -> None:
 def _raster_pos_function(name: str, size: int, vector_form: bool) -> Callable[..., None]:
     def impl(ctx: Context, *args: Any) -> None:
         values = coordinates(name, size, vector_form, args)
-        set_raster_position(ctx, values + (0.0, 1.0)[size - 2:])  # type: ignore[arg-type]
+        set_raster_position(ctx, _vec4(values + (0.0, 1.0)[size - 2:]))
 
     impl.__name__ = impl.__qualname__ = name
     impl.__doc__ = f"Set the raster position from {size} object coordinates{' (a sequence)' * vector_form}."
