@@ -784,3 +784,104 @@ def compressed_read_back(gl: GLModule) -> Any:
 
 
 add_scene("texture_state-compressed_read_back", compressed_read_back)
+
+
+# --- texture coordinate generation through feedback ------------------------------------------------
+
+TEXGEN_TRIANGLE = (((-0.5, -0.4, -2.0), (0.2, 0.3, 0.9)), ((0.6, -0.3, -1.5), (-0.4, 0.1, 0.8)),
+                   ((0.1, 0.7, -2.5), (0.0, -0.6, 0.7)), ((-0.2, 0.2, -1.0), (0.9, 0.2, 0.1)))
+
+
+def _texgen_feedback(setup: Callable[[GLModule], None]) -> SceneFunction:
+    """Feedback of a strip with normals under a modelview, unit 0 textured (Mesa transforms texture
+    coordinates only for an enabled, complete unit) and ``setup``'s texture generation."""
+    from compat_tests.scenes.capture import feedback
+
+    def draw(gl: GLModule) -> None:
+        gl.glBegin(gl.GL_TRIANGLE_STRIP)
+        for k, (position, normal) in enumerate(TEXGEN_TRIANGLE):
+            gl.glNormal3f(*normal)
+            gl.glTexCoord4f(0.25 * k, 0.5, -0.25 * k, 1.0)
+            gl.glVertex3f(*position)
+        gl.glEnd()
+
+    def run(gl: GLModule) -> Any:
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-1.0, 1.0, -1.0, 1.0, 0.5, 10.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        _pixels(gl, 1))
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glRotatef(30.0, 0.3, 1.0, 0.2)
+        gl.glTranslatef(0.1, -0.2, 0.3)
+        setup(gl)
+        gl.glScalef(1.0, 1.5, 0.75)
+        return {"errors": errors(gl), "capture": feedback(gl, draw, "GL_4D_COLOR_TEXTURE")}
+
+    return run
+
+
+def _gen(coords: str, mode: str) -> Callable[[GLModule], None]:
+    def setup(gl: GLModule) -> None:
+        for c in coords:
+            gl.glTexGeni(_e(gl, f"GL_{c}"), gl.GL_TEXTURE_GEN_MODE, _e(gl, mode))
+            gl.glEnable(_e(gl, f"GL_TEXTURE_GEN_{c}"))
+
+    return setup
+
+
+def _planes(gl: GLModule) -> None:
+    gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (1.0, 2.0, -0.5, 0.25))
+    gl.glTexGenfv(gl.GL_T, gl.GL_OBJECT_PLANE, (0.0, -1.0, 0.5, 1.0))
+    gl.glTexGenfv(gl.GL_R, gl.GL_EYE_PLANE, (0.5, 0.25, 1.0, -0.5))
+    gl.glTexGenfv(gl.GL_Q, gl.GL_EYE_PLANE, (0.0, 0.5, 0.25, 2.0))
+    _gen("ST", "GL_OBJECT_LINEAR")(gl)
+    _gen("RQ", "GL_EYE_LINEAR")(gl)
+
+
+def _with(*steps: Callable[[GLModule], None]) -> Callable[[GLModule], None]:
+    def setup(gl: GLModule) -> None:
+        for step in steps:
+            step(gl)
+
+    return setup
+
+
+def _texture_matrix(gl: GLModule) -> None:
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glTranslatef(0.5, 0.25, 0.0)
+    gl.glScalef(2.0, 0.5, 1.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+
+
+def _other_unit(gl: GLModule) -> None:
+    """Generation enabled on unit 1 only: unit 0's coordinates are the vertices' own."""
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    _gen("STRQ", "GL_OBJECT_LINEAR")(gl)
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+
+
+TEXGEN_SCENES: dict[str, Callable[[GLModule], None]] = {
+    "default_planes": _with(_gen("ST", "GL_OBJECT_LINEAR"), _gen("RQ", "GL_EYE_LINEAR")),
+    "planes": _planes,
+    "planes_texture_matrix": _with(_planes, _texture_matrix),
+    "sphere_map": _gen("ST", "GL_SPHERE_MAP"),
+    "sphere_map_normalize": _with(_gen("ST", "GL_SPHERE_MAP"), lambda gl: gl.glEnable(gl.GL_NORMALIZE)),
+    "reflection_map": _with(_gen("STR", "GL_REFLECTION_MAP"), lambda gl: gl.glEnable(gl.GL_NORMALIZE)),
+    "normal_map": _gen("STR", "GL_NORMAL_MAP"),
+    "normal_map_rescale": _with(_gen("STR", "GL_NORMAL_MAP"), lambda gl: gl.glEnable(gl.GL_RESCALE_NORMAL)),
+    "s_only": _gen("S", "GL_EYE_LINEAR"),
+    "other_unit": _other_unit,
+}
+
+
+def _register_texgen_scenes() -> None:
+    from compat_tests.scenes.capture import compare_captures
+
+    for name, setup in TEXGEN_SCENES.items():
+        add_scene(f"texture_state-texgen_feedback-{name}", _texgen_feedback(setup), width=100, height=100,
+                  compare=compare_captures)
+
+
+_register_texgen_scenes()

@@ -11,7 +11,7 @@ from fixedgl import constants as gl
 from fixedgl.context import Context
 from fixedgl.lighting import light_eye_space
 from fixedgl.lighting.eye_space import eye_positions
-from fixedgl.pipeline import reuse
+from fixedgl.pipeline import reuse, texgen
 from fixedgl.pipeline.batch import VertexBatch
 
 # Column slices of an attribute row, the form clipping interpolates.
@@ -108,8 +108,9 @@ def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndar
     with np.errstate(invalid="ignore", over="ignore"):  # NaN / Inf vertices become unusable below
         clip = eye @ ctx.projection.T
     texture_matrix = ctx.texture_stacks[0].top  # unit 0: the one the rasterizer samples
-    texcoords = batch.texcoords if np.array_equal(texture_matrix, np.eye(4)) else \
-        batch.texcoords @ texture_matrix.T
+    texcoords = texgen.generate(ctx, batch.texcoords, batch.positions, eye, batch.normals)
+    if not np.array_equal(texture_matrix, np.eye(4)):
+        texcoords = texcoords @ texture_matrix.T
     # Static geometry drawn again with the same lighting state and modelview: its colors as before.
     colors = reuse.lit_colors(ctx, batch, precision, lambda: light_batch(ctx, batch, eye, precision))
     with np.errstate(invalid="ignore"):
