@@ -23,6 +23,9 @@ FIXEDGL_OPEN_BUGS: dict[str, str] = {
     "texture_state-images_int32": (
         "glGetTexImage as GL_INT/GL_UNSIGNED_INT of textures other than RGBA8 (or as luminance): Mesa "
         "converts through float32 with conversions fixedgl only approximates (last-bits differences)"),
+    "texture_state-combine-add_signed_scaled": (
+        "GL_ADD_SIGNED x2 lands exactly on 0.5/255 for some pixels: llvmpipe's combiner rounds that "
+        "tie up to 1, fixedgl's float combiner and conversion give 0"),
 }
 
 

@@ -885,3 +885,59 @@ def _register_texgen_scenes() -> None:
 
 
 _register_texgen_scenes()
+
+
+# --- GL_COMBINE drawn (unit 0) -----------------------------------------------------------------------
+
+def _combine_pixels(settings: tuple[tuple[str, str | float], ...],
+                    internal: str = "GL_RGBA") -> SceneFunction:
+    """A textured quad over the 4x4 framebuffer (a 2x2 NEAREST texture, a constant primary color)
+    with the GL_COMBINE ``settings`` (pname, value): the pixels read back."""
+
+    def run(gl: GLModule) -> Any:
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, _e(gl, internal), 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        np.array([255, 128, 0, 255, 32, 64, 200, 128, 0, 255, 96, 0, 160, 160, 160, 64],
+                                 dtype=np.uint8))
+        for pname in ("GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_MAG_FILTER"):
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, _e(gl, pname), gl.GL_NEAREST)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_COMBINE)
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.25, 0.5, 0.75, 0.5))
+        for pname, value in settings:
+            if isinstance(value, float):
+                gl.glTexEnvf(gl.GL_TEXTURE_ENV, _e(gl, pname), value)
+            else:
+                gl.glTexEnvi(gl.GL_TEXTURE_ENV, _e(gl, pname), _e(gl, value))
+        gl.glColor4f(0.75, 0.25, 0.5, 1.0)
+        gl.glBegin(gl.GL_QUADS)
+        for s, t in ((0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex2f(2.0 * s - 1.0, 2.0 * t - 1.0)
+        gl.glEnd()
+        pixels = gl.glReadPixels(0, 0, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+        return {"errors": errors(gl), "pixels": list(pixels)}
+
+    return run
+
+
+COMBINE_SCENES: dict[str, tuple[tuple[str, str | float], ...]] = {
+    "default_modulate": (),
+    "replace_texture": (("GL_COMBINE_RGB", "GL_REPLACE"), ("GL_COMBINE_ALPHA", "GL_REPLACE")),
+    "add_constant": (("GL_COMBINE_RGB", "GL_ADD"), ("GL_SOURCE1_RGB", "GL_CONSTANT"),
+                     ("GL_COMBINE_ALPHA", "GL_ADD"), ("GL_SOURCE1_ALPHA", "GL_CONSTANT")),
+    "add_signed_scaled": (("GL_COMBINE_RGB", "GL_ADD_SIGNED"), ("GL_RGB_SCALE", 2.0),
+                          ("GL_COMBINE_ALPHA", "GL_ADD_SIGNED"), ("GL_ALPHA_SCALE", 4.0)),
+    "interpolate": (("GL_COMBINE_RGB", "GL_INTERPOLATE"), ("GL_SOURCE2_RGB", "GL_TEXTURE"),
+                    ("GL_OPERAND2_RGB", "GL_SRC_ALPHA"), ("GL_SOURCE1_RGB", "GL_CONSTANT")),
+    "subtract_operands": (("GL_COMBINE_RGB", "GL_SUBTRACT"), ("GL_OPERAND0_RGB", "GL_ONE_MINUS_SRC_COLOR"),
+                          ("GL_OPERAND1_RGB", "GL_SRC_ALPHA"), ("GL_COMBINE_ALPHA", "GL_SUBTRACT"),
+                          ("GL_OPERAND0_ALPHA", "GL_ONE_MINUS_SRC_ALPHA")),
+    "dot3_rgb": (("GL_COMBINE_RGB", "GL_DOT3_RGB"), ("GL_SOURCE1_RGB", "GL_CONSTANT")),
+    "dot3_rgba": (("GL_COMBINE_RGB", "GL_DOT3_RGBA"), ("GL_SOURCE1_RGB", "GL_PRIMARY_COLOR")),
+    "texture0_source": (("GL_COMBINE_RGB", "GL_MODULATE"), ("GL_SOURCE0_RGB", "GL_TEXTURE0"),
+                        ("GL_SOURCE1_RGB", "GL_PREVIOUS"), ("GL_SOURCE0_ALPHA", "GL_CONSTANT")),
+}
+for _name, _settings in COMBINE_SCENES.items():
+    add_scene(f"texture_state-combine-{_name}", _combine_pixels(_settings))
+add_scene("texture_state-combine-luminance_alpha", _combine_pixels(COMBINE_SCENES["add_constant"],
+                                                                   "GL_LUMINANCE_ALPHA"))

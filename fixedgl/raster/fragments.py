@@ -29,7 +29,7 @@ from fixedgl import constants as gl
 from fixedgl.pipeline.batch import WindowPrimitives
 from fixedgl.raster.framebuffer import Framebuffer, color_to_unorm8, depth_to_int
 from fixedgl.raster.state import ColorBufferState
-from fixedgl.raster.textures import TextureObject, apply_env, sample
+from fixedgl.raster.textures import TextureObject, apply_env, combine, sample
 
 if TYPE_CHECKING:
     from fixedgl.context import Context
@@ -155,7 +155,10 @@ def shade(ctx: Context, fragments: Fragments, primitives: WindowPrimitives) -> n
             s, t = coords[:, 0] / q, coords[:, 1] / q
         texel = sample(texture, s, t, _lod(fragments, texcoords, gathered, texture))
         env = ctx.texture_units[0].env
-        color = apply_env(env.mode, texture.levels[0].base_format, color, texel, env.color)
+        if env.mode == gl.GL_COMBINE:
+            color = combine(env, color, texel, color)
+        else:
+            color = apply_env(env.mode, texture.levels[0].base_format, color, texel, env.color)
     if ctx.enabled[gl.GL_LIGHTING] or ctx.enabled[gl.GL_COLOR_SUM]:
         secondary = interpolate(fragments, primitives.secondary)
         color = color.copy()

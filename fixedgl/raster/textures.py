@@ -14,6 +14,7 @@ is the texture environment (Table 3.22: REPLACE, MODULATE, DECAL, BLEND, ADD).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -489,7 +490,8 @@ def _by_level(texture: TextureObject, levels: np.ndarray, s: np.ndarray, t: np.n
 
 def apply_env(mode: int, base_format: int, fragment: np.ndarray, texel: np.ndarray,
               env_color: Vec4) -> np.ndarray:
-    """The texture environment function (GL 2.1 Table 3.22): the textured fragment color."""
+    """The texture environment function (GL 2.1 Table 3.22): the textured fragment color
+    (GL_COMBINE is :func:`combine`)."""
     cf, af = fragment[:, :3], fragment[:, 3:]
     ct, at = texel[:, :3], texel[:, 3:]
     color, alpha = base_format in HAS_COLOR, base_format in HAS_ALPHA
@@ -514,3 +516,56 @@ def apply_env(mode: int, base_format: int, fragment: np.ndarray, texel: np.ndarr
         else:
             a = af * at if alpha else af
     return np.concatenate([rgb, a], axis=1).astype(np.float32)
+
+
+def _combine_argument(source: int, operand: int, texel: np.ndarray, primary: np.ndarray,
+                      previous: np.ndarray, constant: np.ndarray, alpha: bool) -> np.ndarray:
+    """One argument of the combiner (GL 2.1 Tables 3.24, 3.25): (n, 3) for color, (n, 1) for alpha."""
+    if source in (gl.GL_TEXTURE, gl.GL_TEXTURE0):
+        value = texel
+    elif source == gl.GL_CONSTANT:
+        value = np.broadcast_to(constant, texel.shape)
+    elif source == gl.GL_PRIMARY_COLOR:
+        value = primary
+    elif source == gl.GL_PREVIOUS:
+        value = previous
+    else:  # another unit's texture: only unit 0 is sampled (state only)
+        value = np.zeros_like(texel)
+    if operand in (gl.GL_SRC_COLOR, gl.GL_ONE_MINUS_SRC_COLOR) and not alpha:
+        part = value[:, :3]
+    else:
+        part = value[:, 3:] if alpha else np.repeat(value[:, 3:], 3, axis=1)
+    return 1.0 - part if operand in (gl.GL_ONE_MINUS_SRC_COLOR, gl.GL_ONE_MINUS_SRC_ALPHA) else part
+
+
+def _combine_function(function: int, a: list[np.ndarray]) -> np.ndarray:
+    if function == gl.GL_REPLACE:
+        return a[0]
+    if function == gl.GL_MODULATE:
+        return a[0] * a[1]
+    if function == gl.GL_ADD:
+        return a[0] + a[1]
+    if function == gl.GL_ADD_SIGNED:
+        return a[0] + a[1] - 0.5
+    if function == gl.GL_INTERPOLATE:
+        return a[0] * a[2] + a[1] * (1.0 - a[2])
+    if function == gl.GL_SUBTRACT:
+        return a[0] - a[1]
+    dot = 4.0 * np.sum((a[0] - 0.5) * (a[1] - 0.5), axis=1, keepdims=True)  # GL_DOT3_RGB(A)
+    return np.repeat(dot, 3, axis=1)
+
+
+def combine(env: Any, fragment: np.ndarray, texel: np.ndarray, primary: np.ndarray) -> np.ndarray:
+    """GL_COMBINE (GL 2.1 section 3.8.13) for unit 0: the previous color is the primary color.
+    ``env`` is the unit's :class:`fixedgl.raster.state.TextureEnvState`."""
+    constant = np.asarray(env.color, dtype=np.float32)
+    rgb_args = [_combine_argument(env.source_rgb[i], env.operand_rgb[i], texel, primary, fragment, constant,
+                                  False) for i in range(3)]
+    alpha_args = [_combine_argument(env.source_alpha[i], env.operand_alpha[i], texel, primary, fragment,
+                                    constant, True) for i in range(3)]
+    rgb = _combine_function(env.combine_rgb, rgb_args) * env.rgb_scale
+    if env.combine_rgb == gl.GL_DOT3_RGBA:
+        alpha = rgb[:, :1]  # the dot product in every component; GL_COMBINE_ALPHA is not used
+    else:
+        alpha = _combine_function(env.combine_alpha, alpha_args) * env.alpha_scale
+    return np.clip(np.concatenate([rgb, alpha], axis=1), 0.0, 1.0).astype(np.float32)
