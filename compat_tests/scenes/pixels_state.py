@@ -672,3 +672,45 @@ def _read_into_arrays(gl: GLModule) -> Any:
 
 
 register("read-into_array", _read_into_arrays)
+
+
+def _texgen(modes: tuple[str, ...]) -> Callable[[GLModule], Any]:
+    """Texture coordinates generated for the raster position in each of ``modes``, then through
+    the texture matrix."""
+
+    def run(gl: GLModule) -> Any:
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTranslatef(0.1, -0.2, -0.5)
+        gl.glRotatef(30.0, 0.0, 1.0, 0.0)
+        gl.glNormal3f(0.0, 0.6, 0.8)
+        gl.glTexCoord4f(0.5, 0.25, 0.125, 1.0)
+        found = {}
+        for mode in modes:
+            coords = ("GL_S", "GL_T") if mode == "GL_SPHERE_MAP" else ("GL_S", "GL_T", "GL_R")
+            for k, coord in enumerate(coords):
+                gl.glTexGeni(getattr(gl, coord), gl.GL_TEXTURE_GEN_MODE, getattr(gl, mode))
+                gl.glTexGenfv(getattr(gl, coord), gl.GL_OBJECT_PLANE, (1.0, 0.5 * k, 0.25, 0.125))
+                gl.glTexGenfv(getattr(gl, coord), gl.GL_EYE_PLANE, (0.5, -1.0, 0.25 * k, 1.0))
+                gl.glEnable(getattr(gl, f"GL_TEXTURE_GEN_{coord[-1]}"))
+            gl.glRasterPos3f(0.25, 0.5, 0.25)
+            found[mode] = raster_state(gl)["GL_CURRENT_RASTER_TEXTURE_COORDS"]
+            gl.glMatrixMode(gl.GL_TEXTURE)
+            gl.glScalef(2.0, 0.5, 1.0)
+            gl.glRasterPos3f(0.25, 0.5, 0.25)
+            found[f"{mode}-texture_matrix"] = raster_state(gl)["GL_CURRENT_RASTER_TEXTURE_COORDS"]
+            gl.glLoadIdentity()
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            for coord in ("S", "T", "R"):
+                gl.glDisable(getattr(gl, f"GL_TEXTURE_GEN_{coord}"))
+        found["errors"] = errors(gl)
+        return found
+
+    return run
+
+
+register("raster_pos-texgen-linear", _texgen(("GL_OBJECT_LINEAR", "GL_EYE_LINEAR")), **POSITION_TOLERANCE)
+register("raster_pos-texgen-normals", _texgen(("GL_SPHERE_MAP", "GL_REFLECTION_MAP", "GL_NORMAL_MAP")),
+         **POSITION_TOLERANCE, mesa_divergence=(
+             "Mesa 22.3 generates the raster position's sphere, reflection and normal map coordinates "
+             "from the object-space normal (its values are exactly those of the untransformed normal); "
+             "GL 2.1 section 2.11.4 uses the eye-space normal, as fixedgl and Mesa's vertices do"))

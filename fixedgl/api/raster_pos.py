@@ -3,7 +3,8 @@
 glRasterPos transforms its point as a vertex is transformed (modelview, projection, viewport),
 clips it against the view volume and the enabled user clip planes (a clipped point only clears
 GL_CURRENT_RASTER_POSITION_VALID) and gives it the current color, lit when GL_LIGHTING is on,
-the texture coordinates through the texture matrix, and the eye distance (or the fog coordinate
+the texture coordinates (generated where texture coordinate generation is on) through the texture
+matrix, and the eye distance (or the fog coordinate
 when it is the fog source). glWindowPos sets window coordinates directly, the depth from the depth
 range, and the current colors clamped, unlit. Both take their arguments as GLfloat, as Mesa does.
 """
@@ -20,6 +21,7 @@ from fixedgl import constants as gl
 from fixedgl import convert
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
+from fixedgl.pipeline import texgen
 from fixedgl.pipeline.feedback import note_hit
 from fixedgl.pipeline.vertices import window_coordinates
 from fixedgl.raster.pixel_state import RasterPositionState
@@ -81,7 +83,9 @@ def set_raster_position(ctx: Context, position: tuple[float, float, float, float
         color, secondary = _vec4(lit.primary[0]), _vec4(lit.secondary[0])
     else:
         color, secondary = ctx.current.color, ctx.current.secondary_color
-    texture = ctx.stacks[gl.GL_TEXTURE].top @ np.asarray(ctx.current.texture_coords, dtype=np.float64)
+    generated = texgen.generate(ctx, np.array([ctx.current.texture_coords]), obj[None, :], eye[None, :],
+                                np.array([ctx.current.normal]))[0]
+    texture = ctx.stacks[gl.GL_TEXTURE].top @ generated
     ctx.raster_position = RasterPositionState(
         position=_vec4((*window[:3], w)), distance=_distance(ctx, eye), color=color,
         secondary_color=secondary, index=ctx.raster_position.index, texture_coords=_vec4(texture),
