@@ -26,7 +26,6 @@ keeps every block as commands.
 from __future__ import annotations
 
 import pickle
-from dataclasses import fields
 from typing import Any
 
 import numpy as np
@@ -36,7 +35,7 @@ from fixedgl.api.current import COLOR_FUNCTIONS, NORMAL_FUNCTIONS, TEXCOORD_FUNC
 from fixedgl.api.immediate import VERTEX_FUNCTIONS, glBegin, glEdgeFlag, glEdgeFlagv, glEnd, primitive_mode
 from fixedgl.context import Context
 from fixedgl.pipeline.assembly import POLYGON_MODES
-from fixedgl.pipeline.batch import ImmediateBatch, VertexBatch
+from fixedgl.pipeline.batch import ImmediateBatch, VertexBatch, merge_batches
 from fixedgl.pipeline.output import draw_batch
 from fixedgl.state import CurrentState
 
@@ -49,9 +48,6 @@ PER_VERTEX = frozenset([*VERTEX_FUNCTIONS.values(), *CURRENT_ATTRIBUTE_COMMANDS]
 ATTRIBUTES = (("color", 4, np.float64), ("normal", 3, np.float64), ("texture_coords", 4, np.float64),
               ("edge_flag", None, bool))
 MAX_VARIANTS = 8  # batches kept per block for different values current at the call
-# The per-vertex arrays of a VertexBatch (those a merged batch concatenates).
-VERTEX_ARRAYS = tuple(f.name for f in fields(VertexBatch)
-                      if f.name not in ("mode", "material_runs", "runs", "static", "source"))
 
 Command = tuple[Any, tuple[Any, ...]]
 
@@ -253,15 +249,15 @@ class RecordedRun:
         self.final: dict[str, Any] = {}
         for item in items:
             self.final.update(item.final)
-        self.last: tuple[tuple[VertexBatch, ...], VertexBatch] | None = None
+        self.last: tuple[tuple[VertexBatch, ...], list[VertexBatch]] | None = None
 
     def __repr__(self) -> str:
         count = sum(isinstance(item, RecordedPrimitive) for item in self.items)
         return f"<recorded run: {count} primitives>"
 
-    def batch(self, current: CurrentState) -> VertexBatch:
-        """The primitives' vertices as one batch: each takes, for what it does not set itself, the
-        attributes the items before it leave current."""
+    def batches(self, current: CurrentState) -> list[VertexBatch]:
+        """The primitives' vertices as one batch (as several where they cannot be one): each takes,
+        for what it does not set itself, the attributes the items before it leave current."""
         parts = []
         for item in self.items:
             if isinstance(item, RecordedPrimitive):
@@ -270,16 +266,11 @@ class RecordedRun:
                 current = current._replace(**item.final)
         parts_key = tuple(parts)
         if self.last is not None and all(a is b for a, b in zip(parts_key, self.last[0])):
-            return self.last[1]  # the same batches: the same merged one
-        firsts = np.cumsum([0, *(len(part) for part in parts[:-1])])
-        per_vertex = {name: np.concatenate([getattr(part, name) for part in parts])
-                      for name in VERTEX_ARRAYS if getattr(parts[0], name, None) is not None}
-        merged = VertexBatch(
-            mode=parts[0].mode, **per_vertex,
-            runs=tuple((part.mode, int(first), len(part)) for part, first in zip(parts, firsts)),
-        ).freeze()
-        self.last = (parts_key, merged)
-        return merged
+            return self.last[1]  # the same batches: the same merged ones
+        merged = merge_batches(parts)
+        batches = parts if merged is None else [merged.freeze()]
+        self.last = (parts_key, batches)
+        return batches
 
     def execute(self, ctx: Context, args: tuple[Any, ...]) -> None:
         if ctx.begin_mode is not None:  # a primitive is open: each item as its commands would
@@ -287,7 +278,8 @@ class RecordedRun:
                 command, command_args = item.command
                 command.execute(ctx, command_args)
             return
-        batch = self.batch(ctx.current)
+        batches = self.batches(ctx.current)
         _finish(ctx, self.final)
-        draw_batch(ctx, batch)
+        for batch in batches:
+            draw_batch(ctx, batch)
         ctx.errors.raise_pending(glEnd)

@@ -55,6 +55,28 @@ class VertexBatch:
         return self
 
 
+PER_VERTEX_ARRAYS = ("positions", "normals", "colors", "texcoords", "edge_flags")
+OPTIONAL_PER_VERTEX_ARRAYS = ("secondary_colors",)
+
+
+def merge_batches(parts: list[VertexBatch]) -> VertexBatch | None:
+    """Consecutive batches of polygon primitives as one batch (``runs`` keeps each primitive's
+    mode and vertices), or None where they cannot be one: a part has per-vertex materials or is
+    itself merged, or an optional array is given by some parts only."""
+    if any(part.material_runs or part.runs for part in parts):
+        return None
+    arrays = {name: np.concatenate([getattr(part, name) for part in parts]) for name in PER_VERTEX_ARRAYS}
+    for name in OPTIONAL_PER_VERTEX_ARRAYS:
+        given = [getattr(part, name) is not None for part in parts]
+        if any(given) and not all(given):
+            return None
+        if all(given):
+            arrays[name] = np.concatenate([getattr(part, name) for part in parts])
+    firsts = np.cumsum([0, *(len(part) for part in parts[:-1])])
+    return VertexBatch(mode=parts[0].mode, **arrays,
+                       runs=tuple((part.mode, int(first), len(part)) for part, first in zip(parts, firsts)))
+
+
 class ImmediateBatch:
     """What glVertex records between glBegin and glEnd: each position with the current
     attributes (an immutable record, so recording is one append) and material changes."""
