@@ -36,8 +36,7 @@ NOT_DRAWN_YET = {
     "lesson26": "the stencil test is not drawn yet",
     "fog": "fog is not drawn yet",
     "lesson16": "fog is not drawn yet",
-    "texgen": "1D textures with texture coordinate generation are not drawn yet",
-    "lesson23": "GL_SPHERE_MAP texture coordinate generation is not drawn yet",
+    "texgen": "1D textures (GL_TEXTURE_1D) are not drawn yet",
     "lesson22": "texture unit 1 (multitexture) is not drawn yet",
     "colormat": "glEnable(GL_COLOR_MATERIAL) copies the current color (Mesa waits for a color change)",
     # Each jittered pass alone matches Mesa, and fixedgl's GL_RETURN is their average; Mesa's is not
