@@ -941,3 +941,102 @@ for _name, _settings in COMBINE_SCENES.items():
     add_scene(f"texture_state-combine-{_name}", _combine_pixels(_settings))
 add_scene("texture_state-combine-luminance_alpha", _combine_pixels(COMBINE_SCENES["add_constant"],
                                                                    "GL_LUMINANCE_ALPHA"))
+
+
+# --- depth textures ------------------------------------------------------------------------------------
+
+DEPTH_READ_TYPES = ("GL_FLOAT", "GL_UNSIGNED_INT", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_BYTE")
+DEPTH_LEVEL_PNAMES = ("GL_TEXTURE_INTERNAL_FORMAT", "GL_TEXTURE_DEPTH_SIZE", "GL_TEXTURE_RED_SIZE",
+                      "GL_TEXTURE_LUMINANCE_SIZE", "GL_TEXTURE_WIDTH")
+
+
+def depth_state(gl: GLModule, target: str = "GL_TEXTURE_2D") -> dict[str, Any]:
+    t = _e(gl, target)
+    return {"level": {p: gl.glGetTexLevelParameteriv(t, 0, _e(gl, p)) for p in DEPTH_LEVEL_PNAMES},
+            "image": {ty: gl.glGetTexImage(t, 0, gl.GL_DEPTH_COMPONENT, _e(gl, ty), outputType=None)
+                      for ty in DEPTH_READ_TYPES}}
+
+
+def depth_textures(gl: GLModule) -> Any:
+    out: dict[str, Any] = {}
+    depths = np.array([0.0, 0.1, 0.25, 0.5, 0.7, 0.99, 1.0, 0.3333], dtype=np.float32)
+    for internal in ("GL_DEPTH_COMPONENT", "GL_DEPTH_COMPONENT16", "GL_DEPTH_COMPONENT24",
+                     "GL_DEPTH_COMPONENT32"):
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, _e(gl, internal), 4, 2, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT,
+                        depths)
+        out[internal] = {"errors": errors(gl), **depth_state(gl)}
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, 2, 2, 0, gl.GL_DEPTH_COMPONENT,
+                    gl.GL_UNSIGNED_SHORT, np.array([0, 1, 30000, 65535], dtype=np.uint16))
+    out["unsized_ushort"] = {"errors": errors(gl), **depth_state(gl)}
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 1, 1, 1, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT,
+                       np.array([0.75], dtype=np.float32))
+    out["sub"] = {"errors": errors(gl), **depth_state(gl)}
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_DEPTH_COMPONENT24, 4, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT,
+                    depths[:4])
+    out["1d"] = {"errors": errors(gl), **depth_state(gl, "GL_TEXTURE_1D")}
+    gl.glTexImage2D(gl.GL_PROXY_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT16, 8, 8, 0, gl.GL_DEPTH_COMPONENT,
+                    gl.GL_FLOAT, None)
+    out["proxy"] = {"errors": errors(gl), "level": {p: gl.glGetTexLevelParameteriv(
+        gl.GL_PROXY_TEXTURE_2D, 0, _e(gl, p)) for p in DEPTH_LEVEL_PNAMES}}
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE)
+    out["compare"] = {"errors": errors(gl), "parameters": parameters(gl, "GL_TEXTURE_2D")}
+    return out
+
+
+add_scene("texture_state-depth_textures", depth_textures)
+
+
+def _depth_copies(first: float, second: float) -> SceneFunction:
+    """glCopyTex(Sub)Image2D of depth textures from a depth buffer cleared to ``first``, with a
+    2 x 2 corner cleared to ``second``."""
+
+    def run(gl: GLModule) -> Any:
+        gl.glClearDepth(first)
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(0, 0, 2, 2)
+        gl.glClearDepth(second)
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+        gl.glDisable(gl.GL_SCISSOR_TEST)
+        out: dict[str, Any] = {}
+        gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, 1, 1, 3, 2, 0)
+        out["copy"] = {"errors": errors(gl), **depth_state(gl)}
+        gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 2, 0, 0, 0, 1, 2)
+        out["copy_sub"] = {"errors": errors(gl), **depth_state(gl)}
+        gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT16, 0, 0, 4, 4, 0)
+        out["copy16"] = {"errors": errors(gl), **depth_state(gl)}
+        return out
+
+    return run
+
+
+add_scene("texture_state-depth_copies", _depth_copies(0.375, 0.625))
+add_scene("texture_state-depth_copies_rounding", _depth_copies(0.375, 0.8125))
+
+DEPTH_ERRORS: dict[str, Call] = {
+    "depth_internal_rgba_data": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, 2, 2,
+                                                            0, gl.GL_RGBA, gl.GL_FLOAT, None),
+    "rgba_internal_depth_data": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0,
+                                                            gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, None),
+    "depth_3d": lambda gl: gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_DEPTH_COMPONENT, 2, 2, 2, 0,
+                                            gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, None),
+    "sub_color_into_depth": lambda gl: gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 1, 1, gl.GL_RED,
+                                                           gl.GL_FLOAT, np.array([0.5], dtype=np.float32)),
+    "read_depth_as_rgba": lambda gl: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_FLOAT),
+    "read_color_as_depth": lambda gl: gl.glGetTexImage(gl.GL_TEXTURE_1D, 0, gl.GL_DEPTH_COMPONENT,
+                                                        gl.GL_FLOAT),
+}
+
+
+def depth_errors(gl: GLModule) -> Any:
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT24, 2, 2, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT,
+                    np.array([0.0, 0.25, 0.5, 1.0], dtype=np.float32))
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl, 2))
+    out = {}
+    for name, call in DEPTH_ERRORS.items():
+        call(gl)
+        out[name] = {"errors": errors(gl), **depth_state(gl)}
+    return out
+
+
+add_scene("texture_state-depth_errors", depth_errors)

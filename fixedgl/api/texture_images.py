@@ -38,9 +38,11 @@ from fixedgl.raster.textures import (
     CUBE_MAP_FACES,
     TextureImage,
     TextureObject,
+    depth_bits_for,
     format_bits,
     generate_mipmaps,
     texel_bits,
+    to_depth,
     to_internal,
     widen_to_byte,
 )
@@ -91,10 +93,20 @@ def _levels_for(target: int) -> int:
 
 
 def _check_pixel_format(call: str, format: int, type: int) -> None:
-    if format not in transfer.FORMATS:
+    if format not in transfer.FORMATS and format != gl.GL_DEPTH_COMPONENT:
         raise invalid_enum(f"{call}: {format!r} is not a texture image format")
     if type not in transfer.TYPES:
         raise invalid_enum(f"{call}: {type!r} is not a supported pixel type")
+
+
+def _check_formats_agree(call: str, target: int, base_format: int, format: int) -> None:
+    """Depth data only for depth textures and the other way round, and no 3D depth textures
+    (GL_INVALID_OPERATION, as Mesa)."""
+    depth = base_format == gl.GL_DEPTH_COMPONENT
+    if depth != (format == gl.GL_DEPTH_COMPONENT):
+        raise invalid_operation(f"{call}: {format!r} data does not match the texture's format")
+    if depth and target in (gl.GL_TEXTURE_3D, gl.GL_PROXY_TEXTURE_3D):
+        raise invalid_operation(f"{call}: 3D textures cannot hold depth")
 
 
 def _check_level(call: str, level: int, levels: int = MAX_TEXTURE_LEVELS) -> None:
@@ -130,7 +142,9 @@ def _unpack(ctx: Context, call: str, pixels: Any, sizes: tuple[int, ...], format
             type: int) -> np.ndarray:
     """Client data as RGBA, (depth, height, width, 4) for 3D images, else (height, width, 4)."""
     width, height, depth = (*sizes, 1, 1)[:3]
-    rgba = transfer.unpack(call, pixels, width, height * depth, format, type, ctx.pixel_store)
+    # Depth data is one component: unpacked as red (the same conversions), depth in R.
+    client_format = gl.GL_RED if format == gl.GL_DEPTH_COMPONENT else format
+    rgba = transfer.unpack(call, pixels, width, height * depth, client_format, type, ctx.pixel_store)
     return rgba.reshape(depth, height, width, 4) if len(sizes) == 3 else rgba
 
 
@@ -154,11 +168,13 @@ def _tex_image(ctx: Context, kind: Dimensionality, call: str, target: int, level
         raise invalid_value(f"{call}: negative size {sizes}")
     _check_pixel_format(call, format, type)
     base_format = _check_internal_format(call, internal)
+    _check_formats_agree(call, target, base_format, format)
     legal = level < kind.levels and legal_size(kind, target, level, sizes, border)
     width, height, depth = (*sizes, 1, 1)[:3]
     if target in PROXY_TARGETS:
-        proxy = TextureImage(width, height, internal, base_format, EMPTY_TEXELS, border, depth) if legal \
-            else TextureImage(0, 0, 0, gl.GL_RGBA, EMPTY_TEXELS)
+        bits = depth_bits_for(internal, type) if base_format == gl.GL_DEPTH_COMPONENT else 0
+        proxy = TextureImage(width, height, internal, base_format, EMPTY_TEXELS, border, depth,
+                             depth_bits=bits) if legal else TextureImage(0, 0, 0, gl.GL_RGBA, EMPTY_TEXELS)
         ctx.textures.proxies[(int(target), level)] = proxy
         return
     if not legal:
@@ -167,8 +183,25 @@ def _tex_image(ctx: Context, kind: Dimensionality, call: str, target: int, level
     if border:
         rgba = _strip_border(rgba, kind.dims)
     stored = [max(size - 2 * border, 0) for size in sizes] + [1, 1]
-    _store(ctx, target, level, TextureImage(stored[0], stored[1], internal, base_format,
-                                            to_internal(rgba, base_format, internal), 0, stored[2]))
+    _store(ctx, target, level, _image(stored, internal, base_format, rgba, type))
+
+
+def _image(sizes: list[int], internal: int, base_format: int, rgba: np.ndarray, type: int | None
+           ) -> TextureImage:
+    """A stored image of ``rgba`` (depth in R for depth textures)."""
+    width, height, depth = sizes[:3]
+    if base_format != gl.GL_DEPTH_COMPONENT:
+        return TextureImage(width, height, internal, base_format, to_internal(rgba, base_format, internal), 0,
+                            depth)
+    bits = depth_bits_for(internal, type)
+    return TextureImage(width, height, internal, base_format, _depth_texels(rgba, bits), 0, depth,
+                        depth_bits=bits)
+
+
+def _depth_texels(rgba: np.ndarray, bits: int) -> np.ndarray:
+    """Depths (in R of ``rgba``) stored with ``bits`` bits, as (d, d, d, 1) texels."""
+    z = to_depth(rgba[..., 0], bits)
+    return np.stack([z, z, z, np.ones_like(z)], axis=-1).astype(np.float32)
 
 
 @entry_point()
@@ -225,7 +258,10 @@ def _replace_region(ctx: Context, target: int, level: int, texture: TextureObjec
     """Write client RGBA (shaped like the image's texels) into the image at ``offsets`` (x, y, z)."""
     texels = image.texels.copy()
     x, y, z = (*offsets, 0, 0)[:3]
-    block = to_internal(rgba, image.base_format, image.internal_format)
+    if image.base_format == gl.GL_DEPTH_COMPONENT:
+        block = _depth_texels(rgba, image.depth_bits)
+    else:
+        block = to_internal(rgba, image.base_format, image.internal_format)
     if image.texels.ndim == 4:
         texels[z:z + block.shape[0], y:y + block.shape[1], x:x + block.shape[2]] = block
     else:
@@ -243,6 +279,7 @@ def _tex_sub_image(ctx: Context, kind: Dimensionality, call: str, target: int, l
     level, image, texture = _sub_image_target(ctx, kind, call, target, level)
     _check_region(call, image, offsets, sizes)
     _check_pixel_format(call, format, type)
+    _check_formats_agree(call, target, image.base_format, format)
     rgba = _unpack(ctx, call, pixels, sizes, format, type)
     _replace_region(ctx, int(target), level, texture, image, offsets, rgba)
 
@@ -272,10 +309,22 @@ def glTexSubImage3D(ctx: Context, target: int, level: int, xoffset: int, yoffset
 
 # --- copies from the framebuffer -----------------------------------------------------------------
 
-def _framebuffer_rgba(ctx: Context, x: Any, y: Any, width: int, height: int, call: str) -> np.ndarray:
-    """The color buffer's (height, width) rectangle at (x, y) as RGBA floats (outside: zeros)."""
+def _framebuffer_rgba(ctx: Context, x: Any, y: Any, width: int, height: int, call: str,
+                      depth_bits: int = 0) -> np.ndarray:
+    """The color buffer's (height, width) rectangle at (x, y) as RGBA floats (outside: zeros), or
+    for a depth texture of ``depth_bits`` the depth buffer's, in R, converted as integers the way
+    Mesa copies them (16 bits: the top ones; 32: the 24 repeated) and placed mid-step so that
+    :func:`to_depth` stores exactly them."""
     x, y = convert.integer(call, x), convert.integer(call, y)
-    return framebuffer_of(ctx).read_color(x, y, width, height).astype(np.float64) / 255.0
+    framebuffer = framebuffer_of(ctx)
+    if depth_bits:
+        z24 = framebuffer.read_depth24(x, y, width, height).astype(np.int64)
+        z = {16: z24 >> 8, 24: z24}.get(depth_bits, (z24 << 8) | (z24 >> 16))
+        top = float(2**depth_bits - 1)
+        rgba = np.zeros((height, width, 4))
+        rgba[..., 0] = z / top if depth_bits >= 32 else (z + 0.5) / top
+        return rgba
+    return framebuffer.read_color(x, y, width, height).astype(np.float64) / 255.0
 
 
 def _copy_tex_image(ctx: Context, kind: Dimensionality, call: str, target: int, level: Any,
@@ -295,12 +344,12 @@ def _copy_tex_image(ctx: Context, kind: Dimensionality, call: str, target: int, 
     if not legal_size(kind, target, level, sizes, border):
         raise invalid_value(f"{call}: size {sizes} is not a legal size at level {level}")
     width, height = (*sizes, 1)[:2]
-    rgba = _framebuffer_rgba(ctx, x, y, width, height, call)
+    bits = depth_bits_for(internal, gl.GL_FLOAT) if base_format == gl.GL_DEPTH_COMPONENT else 0
+    rgba = _framebuffer_rgba(ctx, x, y, width, height, call, bits)
     if border:
         rgba = _strip_border(rgba, kind.dims)
-    stored = [max(size - 2 * border, 0) for size in sizes] + [1]
-    _store(ctx, target, level, TextureImage(stored[0], stored[1], internal, base_format,
-                                            to_internal(rgba, base_format, internal)))
+    stored = [max(size - 2 * border, 0) for size in sizes] + [1, 1]
+    _store(ctx, target, level, _image(stored, internal, base_format, rgba, gl.GL_FLOAT))
 
 
 @entry_point()
@@ -326,7 +375,7 @@ def _copy_tex_sub_image(ctx: Context, kind: Dimensionality, call: str, target: i
     region = sizes + (1,) if kind.dims == 3 else sizes  # a 3D copy writes one slice
     _check_region(call, image, offsets, region)
     width, height = (*sizes, 1)[:2]
-    rgba = _framebuffer_rgba(ctx, x, y, width, height, call)
+    rgba = _framebuffer_rgba(ctx, x, y, width, height, call, image.depth_bits)
     _replace_region(ctx, int(target), level, texture, image, offsets, rgba[None] if kind.dims == 3 else rgba)
 
 
@@ -410,6 +459,18 @@ def _pack(image: TextureImage, format: int, type: int) -> np.ndarray:
     return np.rint(scaled).astype(np.int64).astype(dtype)
 
 
+def _pack_depth(image: TextureImage, type: int) -> np.ndarray:
+    """A depth image as client values of ``type`` (..., 1), by Mesa's conversions of the float32
+    depth: rounded to GL_UNSIGNED_SHORT, truncated (in double) to the other integer types."""
+    depth = image.texels[..., :1].astype(np.float32).astype(np.float64)
+    dtype = transfer.TYPES[type]
+    if dtype.kind == "f":
+        return depth.astype(dtype)
+    if type == gl.GL_UNSIGNED_SHORT:
+        return np.rint(depth * 65535.0).astype(dtype)
+    return np.trunc(depth * float(np.iinfo(dtype).max)).astype(dtype)
+
+
 def glGetTexImage(target: int, level: int, format: int, type: int, array: Any = None,
                   outputType: Any = bytes) -> Any:
     """A texture level's image in PyOpenGL's conventions: an array shaped (width[, height[, depth]]
@@ -426,15 +487,16 @@ def _get_tex_image(ctx: Context, target: int, level: Any, format: int, type: int
         raise invalid_enum(f"{call}: {target!r} is not a texture image target")
     level = convert.integer(call, level)
     _check_level(call, level, _levels_for(target))
-    if format == gl.GL_DEPTH_COMPONENT:
-        raise invalid_operation(f"{call}: the texture has no depth components")
     _check_pixel_format(call, format, type)
     image = bound_texture(ctx, object_target(target)).images(target).get(level)
+    depth_image = image is not None and image.base_format == gl.GL_DEPTH_COMPONENT
+    if image is not None and depth_image != (format == gl.GL_DEPTH_COMPONENT):
+        raise invalid_operation(f"{call}: {format!r} does not match the texture's format")
     if image is None:
-        data = np.zeros((0, len(transfer.FORMATS[format])), dtype=transfer.TYPES[type])
+        data = np.zeros((0, len(transfer.FORMATS.get(format, "Z"))), dtype=transfer.TYPES[type])
         dims: tuple[int, ...] = (0,)
     else:
-        data = _pack(image, format, type)
+        data = _pack_depth(image, type) if format == gl.GL_DEPTH_COMPONENT else _pack(image, format, type)
         # PyOpenGL asks for the width, the height unless 1D, the depth unless 2D (cube faces too).
         dims = {gl.GL_TEXTURE_1D: (image.width,), gl.GL_TEXTURE_2D: (image.width, image.height)
                 }.get(target, (image.width, image.height, image.depth))
@@ -465,6 +527,7 @@ _BASE_COMPONENTS = {
     gl.GL_ALPHA: (0, 0, 0, 1, 0, 0, 0), gl.GL_LUMINANCE: (0, 0, 0, 0, 1, 0, 0),
     gl.GL_LUMINANCE_ALPHA: (0, 0, 0, 1, 1, 0, 0), gl.GL_INTENSITY: (0, 0, 0, 0, 0, 1, 0),
     gl.GL_RGB: (1, 1, 1, 0, 0, 0, 0), gl.GL_RGBA: (1, 1, 1, 1, 0, 0, 0),
+    gl.GL_DEPTH_COMPONENT: (0, 0, 0, 0, 0, 0, 1),
 }
 def component_sizes(image: TextureImage) -> tuple[int, ...]:
     """The bits of each component (SIZE_PNAMES order) of ``image``'s format, as Mesa reports them."""
@@ -473,7 +536,7 @@ def component_sizes(image: TextureImage) -> tuple[int, ...]:
         return (*compressed.bits, 0, 0, 0)
     bits = format_bits(image.internal_format)
     present = _BASE_COMPONENTS[image.base_format]
-    return tuple(b if has else 0 for b, has in zip((*bits, 0), present))
+    return tuple(b if has else 0 for b, has in zip((*bits, image.depth_bits), present))
 
 
 IMAGE_TARGETS = (gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_3D, *CUBE_MAP_FACES)

@@ -154,6 +154,30 @@ def decode_s3tc(internal_format: int, data: bytes, width: int, height: int) -> n
         blocks_y * 4, blocks_x * 4, 4)[:height, :width]
     return (texels / 255.0).astype(np.float32)
 
+# Depth internal formats (GL 1.4) and the bits Mesa llvmpipe stores; the unsized GL_DEPTH_COMPONENT
+# takes its size from the client data's type (32 for GL_UNSIGNED_INT, 16 for GL_UNSIGNED_SHORT).
+DEPTH_FORMATS: dict[int, int] = {gl.GL_DEPTH_COMPONENT: 24, gl.GL_DEPTH_COMPONENT16: 16,
+                                 gl.GL_DEPTH_COMPONENT24: 24, gl.GL_DEPTH_COMPONENT32: 32}
+BASE_FORMATS.update({f: gl.GL_DEPTH_COMPONENT for f in DEPTH_FORMATS})
+
+
+def depth_bits_for(internal_format: int, type: int | None) -> int:
+    """The depth bits llvmpipe stores for ``internal_format`` given client data of ``type``."""
+    if internal_format == gl.GL_DEPTH_COMPONENT:
+        return {gl.GL_UNSIGNED_INT: 32, gl.GL_UNSIGNED_SHORT: 16}.get(type, 24)  # type: ignore[arg-type]
+    return DEPTH_FORMATS[internal_format]
+
+
+def to_depth(values: np.ndarray, bits: int) -> np.ndarray:
+    """[0, 1] depths as stored with ``bits`` bits (truncated, as Mesa packs floats to Z16/Z24), as
+    float64; 32 bits keep the value."""
+    values = np.clip(values, 0.0, 1.0)
+    if bits >= 32:
+        return values.astype(np.float32).astype(np.float64)
+    top = float(2**bits - 1)
+    return np.trunc(values * top) / top
+
+
 HAS_COLOR = frozenset({gl.GL_LUMINANCE, gl.GL_LUMINANCE_ALPHA, gl.GL_INTENSITY, gl.GL_RGB, gl.GL_RGBA})
 HAS_ALPHA = frozenset({gl.GL_ALPHA, gl.GL_LUMINANCE_ALPHA, gl.GL_INTENSITY, gl.GL_RGBA})
 
@@ -195,6 +219,7 @@ class TextureImage:
     border: int = 0  # only a proxy's image keeps its border (stored images have it stripped)
     depth: int = 1  # 3D images: texels are (depth, height, width, 4)
     compressed: bytes | None = None  # a compressed image's blocks, as glCompressedTexImage* gave them
+    depth_bits: int = 0  # a depth image's stored bits (its texels are (d, d, d, 1), state only)
 
 
 @dataclass
