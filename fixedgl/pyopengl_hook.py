@@ -178,9 +178,16 @@ _finder = _Finder()
 _installs: list[bool] = []
 
 
-def _drop_openGL_modules() -> None:  # noqa: N802
-    for name in [n for n in sys.modules if n == "OpenGL" or n.startswith("OpenGL.")]:
-        del sys.modules[name]
+def _take_openGL_modules() -> dict[str, types.ModuleType]:  # noqa: N802
+    """Remove the ``OpenGL`` modules from ``sys.modules`` and return them."""
+    names = [n for n in sys.modules if n == "OpenGL" or n.startswith("OpenGL.")]
+    return {name: sys.modules.pop(name) for name in names}
+
+
+# PyOpenGL's own modules, imported before the first install: put back after the last uninstall,
+# so that classes taken from them before (fixedgl.GLError's base, OpenGL.error.GLError) stay the
+# ones ``import OpenGL.error`` gives afterwards.
+_pyopengl_modules: dict[str, types.ModuleType] = {}
 
 
 def install() -> None:
@@ -190,7 +197,7 @@ def install() -> None:
     (``fixedgl compare --calls``) leaves the program's hook in place.
     """
     if not _installs:
-        _drop_openGL_modules()
+        _pyopengl_modules.update(_take_openGL_modules())
         sys.meta_path.insert(0, _finder)
     _installs.append(fixedgl.ERROR_CHECKING)
 
@@ -204,4 +211,6 @@ def uninstall() -> None:
     if not _installs:
         sys.meta_path.remove(_finder)
         fixedgl.ERROR_CHECKING = checking
-        _drop_openGL_modules()
+        _take_openGL_modules()  # the stand-ins
+        sys.modules.update(_pyopengl_modules)
+        _pyopengl_modules.clear()
