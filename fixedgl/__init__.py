@@ -40,9 +40,11 @@ def light(vertices: Any, normals: Any = None, colors: Any = None, *, precision: 
 
 def image(ctx: Context | None = None) -> Any:
     """The current (or given) context's frame: (height, width, 4) uint8 RGBA, top row first."""
-    raster = (ctx or current_context()).raster
+    ctx = ctx or current_context()
+    raster = ctx.raster
     if raster is None or not hasattr(raster, "image"):
         raise RuntimeError("this fixedgl context has no framebuffer")
+    ctx.flush_vertices()
     return raster.image()
 
 

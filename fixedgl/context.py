@@ -18,7 +18,7 @@ from fixedgl import constants as gl
 from fixedgl.errors import ErrorFlag
 from fixedgl.matrices import MatrixStack
 from fixedgl.pipeline.arrays import ClientArrays
-from fixedgl.pipeline.batch import ImmediateBatch, RasterSink
+from fixedgl.pipeline.batch import ImmediateBatch, RasterSink, VertexBatch, merge_batches
 from fixedgl.pipeline.buffers import BufferBindings, BufferObjects
 from fixedgl.pipeline.evaluator_state import EvalGrid, EvaluatorMaps
 from fixedgl.pipeline.queries import QueryObjects
@@ -183,6 +183,8 @@ class Context:
         # Where GL_RENDER sends rasterizable primitives: the software rasterizer by default
         # (a framebuffer of width x height); None discards them.
         self.raster: RasterSink | None = Rasterizer(self, width, height)
+        # Immediate-mode primitives glEnd has not drawn yet (see :meth:`flush_vertices`).
+        self.deferred_draws: list[VertexBatch] = []
 
     # --- convenience views -------------------------------------------------------------------
     @property
@@ -280,6 +282,30 @@ class Context:
         from fixedgl.lighting import light_arrays
 
         return light_arrays(self, vertices, normals, colors, precision=precision)
+
+    # --- immediate-mode primitives drawn together -------------------------------------------
+    # As Mesa's vbo_exec module does, glEnd of a polygon primitive only queues its vertices;
+    # consecutive primitives with no state change between them are drawn as one batch. Every
+    # entry point other than glBegin, glEnd and the per-vertex attribute commands first draws the
+    # queue (``EntryPoint.flushes_vertices``), as do a finished frame and ``fixedgl.image``.
+    MAX_DEFERRED_VERTICES = 1 << 18
+
+    def defer_draw(self, batch: VertexBatch) -> None:
+        """Queue ``batch`` (polygon primitives, no per-vertex materials) to be drawn with the next."""
+        self.deferred_draws.append(batch)
+        if sum(len(b) for b in self.deferred_draws) >= self.MAX_DEFERRED_VERTICES:
+            self.flush_vertices()
+
+    def flush_vertices(self) -> None:
+        """Draw the queued immediate-mode primitives, as one batch where they can be one."""
+        if not self.deferred_draws:
+            return
+        from fixedgl.pipeline.output import draw_batch
+
+        queued, self.deferred_draws = self.deferred_draws, []
+        merged = merge_batches(queued) if len(queued) > 1 else None
+        for batch in queued if merged is None else [merged]:
+            draw_batch(self, batch)
 
     def make_current(self) -> Context:
         make_current(self)

@@ -53,6 +53,9 @@ class EntryPoint:
         self.reports_pending = reports_pending
         self.listable = listable
         self.record = record
+        # Whether the command first draws the immediate-mode primitives glEnd queued
+        # (Context.flush_vertices): every command but glBegin, glEnd and per-vertex attributes.
+        self.flushes_vertices = True
 
     def __repr__(self) -> str:
         return f"<GL function {self.__name__}>"
@@ -71,6 +74,8 @@ class EntryPoint:
         return self.execute(ctx, args)
 
     def execute(self, ctx: Context, args: tuple[Any, ...]) -> Any:
+        if ctx.deferred_draws and self.flushes_vertices:
+            ctx.flush_vertices()
         try:
             if not self.inside_begin and ctx.begin_mode is not None:
                 raise invalid_operation(f"{self.__name__} is not allowed between glBegin and glEnd")

@@ -27,5 +27,6 @@ def remove_listener(listener: FrameListener) -> None:
 
 def frame_finished(ctx: Context, how: str) -> None:
     """A frame of ``ctx`` is complete; ``how`` names the call (e.g. "glutSwapBuffers")."""
+    ctx.flush_vertices()
     for listener in list(_listeners):
         listener(ctx, how)

@@ -106,6 +106,11 @@ COLOR_FUNCTIONS = _variants("glColor", (3, 4), ALL_KINDS, True, _store_color)
 SECONDARY_COLOR_FUNCTIONS = _variants("glSecondaryColor", (3,), ALL_KINDS, True, _store_secondary_color)
 NORMAL_FUNCTIONS = _variants("glNormal", (3,), ("b", "s", "i", "f", "d"), True, _store_normal)
 TEXCOORD_FUNCTIONS = _variants("glTexCoord", (1, 2, 3, 4), ("s", "i", "f", "d"), False, _store_texcoord)
+# They leave the primitives glEnd queued as they are (each vertex carries its own color, normal
+# and texture coordinates; Context.flush_vertices). The secondary color is not per vertex in
+# every batch, so glSecondaryColor does draw the queue first.
+for _command in (*COLOR_FUNCTIONS.values(), *NORMAL_FUNCTIONS.values(), *TEXCOORD_FUNCTIONS.values()):
+    _command.flushes_vertices = False
 FOG_COORD_FUNCTIONS = _single_variants("glFogCoord", FLOAT_KINDS, _store_fog_coord)
 INDEX_FUNCTIONS = _single_variants("glIndex", ("s", "i", "f", "d", "ub"), _store_index)
 

@@ -16,6 +16,7 @@ from fixedgl import convert
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum, invalid_operation
+from fixedgl.pipeline.assembly import POLYGON_MODES
 from fixedgl.pipeline.batch import ImmediateBatch
 from fixedgl.pipeline.output import draw_batch
 
@@ -46,7 +47,11 @@ def glEnd(ctx: Context) -> None:
     ctx.begin_mode, ctx.immediate = None, None
     if ctx.enabled[gl.GL_COLOR_MATERIAL]:
         ctx.apply_color_material()  # tracked terms end up holding the last vertex color
-    draw_batch(ctx, batch)
+    if batch.mode in POLYGON_MODES and not batch.material_runs:
+        ctx.defer_draw(batch)  # drawn with the primitives that follow it, if nothing else does
+    else:
+        ctx.flush_vertices()
+        draw_batch(ctx, batch)
 
 
 def _number(call: str, value: Any) -> float:
@@ -116,3 +121,7 @@ RECT_FUNCTIONS = {
 globals().update(RECT_FUNCTIONS)
 
 __all__ = ["glBegin", "glEnd", "glEdgeFlag", "glEdgeFlagv", *VERTEX_FUNCTIONS, *RECT_FUNCTIONS]
+
+# They leave the primitives glEnd queued as they are (each vertex carries its own attributes).
+for _command in (glBegin, glEnd, glEdgeFlag, glEdgeFlagv, *VERTEX_FUNCTIONS.values()):
+    _command.flushes_vertices = False

@@ -269,6 +269,7 @@ def resize_framebuffer(window: Window, width: int, height: int) -> None:
     """
     window.width, window.height = width, height
     ctx = window.context
+    ctx.flush_vertices()  # into the framebuffer they were drawn for
     ctx.width, ctx.height = width, height
     raster = getattr(ctx, "raster", None)
     resize = getattr(raster, "resize", None)
