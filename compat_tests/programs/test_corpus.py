@@ -2,9 +2,10 @@
 each runs unmodified on fixedgl and on real Mesa + freeglut (Xvfb), and their first frames must
 match with test_programs' metric (99 % of the pixels either side drew within 3/255).
 
-A program whose frame cannot match yet because fixedgl does not draw one of its features is a
-strict xfail in ``NOT_DRAWN_YET`` below, naming the feature; the xfail covers only a frame that
-differs (FrameMismatch): a program that fails to run on fixedgl, or draws nothing, fails.
+A program whose frame cannot match yet is a strict xfail in ``FRAME_XFAILS`` below, naming the
+cause: a feature fixedgl does not draw yet, or a difference from Mesa traced to its cause (each
+checked by drawing the program without that feature). The xfail covers only a frame that differs
+(FrameMismatch): a program that fails to run on fixedgl, or draws nothing, fails.
 Mesa | fixedgl | difference is written next to the frames when a frame differs.
 """
 
@@ -23,9 +24,11 @@ from fixedgl.porting.compare import MesaProcess, write_comparison
 HERE = Path(__file__).parent
 CORPUS = (HERE / "redbook", HERE / "tutorials")
 
-# program stem -> the feature fixedgl does not draw yet, which its frame shows.
-NOT_DRAWN_YET = {
-    "aapoly": "polygon antialiasing (GL_POLYGON_SMOOTH coverage) is not drawn yet",
+# program stem -> why its frame cannot match Mesa's yet.
+FRAME_XFAILS = {
+    # llvmpipe ignores GL_POLYGON_SMOOTH; the front face's corner colors are not affine, so the shading
+    # shows the diagonal: Mesa splits a quad v0..v3 into (v0, v1, v3) and (v1, v2, v3).
+    "aapoly": "GL_QUADS are split along the v0-v2 diagonal, Mesa's along v1-v3",
     "aargb": "line antialiasing (GL_LINE_SMOOTH coverage) is not drawn yet",
     "anti": "line antialiasing (GL_LINE_SMOOTH coverage) is not drawn yet",
     "lines": "line stipple (GL_LINE_STIPPLE) is not drawn yet",
@@ -39,11 +42,11 @@ NOT_DRAWN_YET = {
     "texgen": "1D textures (GL_TEXTURE_1D) are not drawn yet",
     "lesson22": "texture unit 1 (multitexture) is not drawn yet",
     "colormat": "glEnable(GL_COLOR_MATERIAL) copies the current color (Mesa waits for a color change)",
-    # Each jittered pass alone matches Mesa, and fixedgl's GL_RETURN is their average; Mesa's is not
-    # (up to 54/255 off it where the passes differ, at edges and highlights).
-    "accanti": "Mesa's accumulation of differing jittered passes is not their average",
-    "accpersp": "Mesa's accumulation of differing jittered passes is not their average",
-    "dof": "Mesa's accumulation of differing jittered passes is not their average",
+    # Each jittered pass alone matches Mesa. Mesa's GLX window buffer is sRGB, and glAccum converts it:
+    # it accumulates in linear light (passes of 51 and 0 return 35, not 25), fixedgl as stored.
+    "accanti": "Mesa accumulates the window's sRGB colors in linear light",
+    "accpersp": "Mesa accumulates the window's sRGB colors in linear light",
+    "dof": "Mesa accumulates the window's sRGB colors in linear light",
 }
 # Programs whose window only shows the clear color: an empty frame is theirs.
 BLANK_BY_DESIGN = {"texprox", "unproject"}
@@ -60,7 +63,7 @@ def _programs() -> list[Path]:
 
 
 def _param(program: Path) -> pytest.param:
-    reason = NOT_DRAWN_YET.get(program.stem)
+    reason = FRAME_XFAILS.get(program.stem)
     marks = [pytest.mark.xfail(strict=True, raises=FrameMismatch, reason=reason)] if reason else []
     return pytest.param(program, id=f"{program.parent.name}/{program.stem}", marks=marks)
 
@@ -70,7 +73,7 @@ PROGRAMS = _programs()
 
 def test_every_xfail_names_a_corpus_program() -> None:
     stems = {program.stem for program in PROGRAMS}
-    assert set(NOT_DRAWN_YET) | BLANK_BY_DESIGN <= stems
+    assert set(FRAME_XFAILS) | BLANK_BY_DESIGN <= stems
 
 
 @pytest.mark.parametrize("program", [_param(program) for program in PROGRAMS])
