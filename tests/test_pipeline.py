@@ -422,3 +422,67 @@ def test_lists_record_ctypes_and_array_arguments_as_they_were():
     gl.glCallList(1)
     assert np.allclose(gl.glGetFloatv(gl.GL_CURRENT_COLOR), (0.25, 0.5, 0.75, 1.0))
     assert np.allclose(gl.glGetFloatv(gl.GL_CURRENT_NORMAL), (0.0, 1.0, 0.0))
+
+
+def _immediate_scene(defer: bool, polygon_mode: int) -> tuple[np.ndarray, np.ndarray, int]:
+    """Strips, fans, quads and polygons in immediate mode, with attribute and state changes between
+    them; the frame, the feedback stream, and how many batches reached the pipeline."""
+    from fixedgl.api import immediate
+    from fixedgl.pipeline import output
+
+    drawn = []
+    real_draw = output.draw_batch
+
+    def counting_draw(ctx, batch):
+        drawn.append(len(batch))
+        real_draw(ctx, batch)
+
+    was = immediate.DEFER_POLYGONS
+    immediate.DEFER_POLYGONS = defer
+    immediate.draw_batch, output.draw_batch = counting_draw, counting_draw
+    try:
+        ctx = fixedgl.Context(40, 40)
+        fixedgl.make_current(ctx)
+        gl.glOrtho(-2, 2, -2, 2, -2, 2)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, polygon_mode)
+
+        def draw() -> None:
+            for k, mode in enumerate((gl.GL_TRIANGLE_STRIP, gl.GL_QUADS, gl.GL_TRIANGLE_FAN, gl.GL_POLYGON,
+                                      gl.GL_QUAD_STRIP, gl.GL_TRIANGLES)):
+                gl.glColor3f(0.2 * k, 1.0 - 0.15 * k, 0.5)  # outside glBegin/glEnd: no flush
+                gl.glNormal3f(0.0, 0.3 * k, 1.0)
+                gl.glBegin(mode)
+                for j, (x, y) in enumerate(((-1.8, -1.0), (-0.5, 1.7), (0.4, -1.6), (2.3, 0.9), (1.0, 2.2),
+                                            (-2.2, 1.9))):
+                    gl.glTexCoord2f(x, y)
+                    gl.glVertex3f(x + 0.1 * k, y - 0.1 * k, 0.2 * j - 0.5)
+                gl.glEnd()
+                if k == 3:
+                    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 20.0)  # a state change: the queue is drawn
+
+        draw()
+        frame = fixedgl.image(ctx).copy()
+        gl.glFeedbackBuffer(20000, gl.GL_3D_COLOR)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        draw()
+        records = gl.glRenderMode(gl.GL_RENDER)
+        assert len(records) > 0
+        stream = ctx.feedback.buffer.copy()
+    finally:
+        immediate.DEFER_POLYGONS = was
+        immediate.draw_batch, output.draw_batch = real_draw, real_draw
+        fixedgl.make_current(None)
+    return frame, stream, len(drawn)
+
+
+@pytest.mark.parametrize("polygon_mode", [gl.GL_FILL, gl.GL_LINE])
+def test_immediate_primitives_drawn_together_draw_what_they_draw_alone(polygon_mode):
+    alone_frame, alone_stream, alone_batches = _immediate_scene(False, polygon_mode)
+    frame, stream, batches = _immediate_scene(True, polygon_mode)
+    assert alone_batches == 12 and batches == 4  # per pass: 4 + 2 primitives, split by glMaterial
+    assert (alone_frame[..., :3] != 0).any() and np.array_equal(alone_frame, frame)
+    assert alone_stream.any() and np.array_equal(alone_stream.view(np.uint32), stream.view(np.uint32))

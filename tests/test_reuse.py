@@ -645,7 +645,7 @@ def _list_frames(merge: bool, polygon_mode: int, shade_model: int) -> tuple[np.n
     gl.glRenderMode(gl.GL_FEEDBACK)
     gl.glCallList(1)
     count = len(gl.glRenderMode(gl.GL_RENDER))
-    stream = ctx.feedback.buffer[:len(ctx.feedback.values)].copy()
+    stream = ctx.feedback.buffer.copy()
     fixedgl.make_current(None)
     return frame, [batches, tuple(ctx.current)], (count, stream)
 
@@ -667,4 +667,5 @@ def test_consecutive_blocks_draw_as_one_batch_with_the_same_result(polygon_mode,
     assert (alone != 0).any() and np.array_equal(alone, merged)
     assert alone_current == merged_current
     assert alone_feedback[0] > 0 and alone_feedback[0] == merged_feedback[0]
+    assert alone_feedback[1].any()
     assert np.array_equal(alone_feedback[1].view(np.uint32), merged_feedback[1].view(np.uint32))

@@ -20,6 +20,7 @@ from fixedgl.pipeline.assembly import POLYGON_MODES
 from fixedgl.pipeline.batch import ImmediateBatch
 from fixedgl.pipeline.output import draw_batch
 
+DEFER_POLYGONS = True  # False: glEnd draws its primitive at once
 PRIMITIVES = (
     gl.GL_POINTS, gl.GL_LINES, gl.GL_LINE_LOOP, gl.GL_LINE_STRIP, gl.GL_TRIANGLES,
     gl.GL_TRIANGLE_STRIP, gl.GL_TRIANGLE_FAN, gl.GL_QUADS, gl.GL_QUAD_STRIP, gl.GL_POLYGON,
@@ -47,7 +48,7 @@ def glEnd(ctx: Context) -> None:
     ctx.begin_mode, ctx.immediate = None, None
     if ctx.enabled[gl.GL_COLOR_MATERIAL]:
         ctx.apply_color_material()  # tracked terms end up holding the last vertex color
-    if batch.mode in POLYGON_MODES and not batch.material_runs:
+    if DEFER_POLYGONS and batch.mode in POLYGON_MODES and not batch.material_runs:
         ctx.defer_draw(batch)  # drawn with the primitives that follow it, if nothing else does
     else:
         ctx.flush_vertices()
