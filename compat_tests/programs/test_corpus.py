@@ -41,6 +41,11 @@ FRAME_XFAILS = {
     "lesson16": "fog is not drawn yet",
     "texgen": "1D textures (GL_TEXTURE_1D) are not drawn yet",
     "lesson22": "texture unit 1 (multitexture) is not drawn yet",
+    "multitex": "texture unit 1 (multitexture) is not drawn yet",
+    "texture3d": "3D textures (GL_TEXTURE_3D) are not drawn yet",
+    "cubemap": "cube map textures (GL_TEXTURE_CUBE_MAP) are not drawn yet",
+    "fogcoord": "fog is not drawn yet",
+    "pointp": "point size attenuation (GL_POINT_DISTANCE_ATTENUATION) and GL_POINT_SMOOTH are not drawn yet",
     "colormat": "glEnable(GL_COLOR_MATERIAL) copies the current color (Mesa waits for a color change)",
     # Each jittered pass alone matches Mesa. Mesa's GLX window buffer is sRGB, and glAccum converts it:
     # it accumulates in linear light (passes of 51 and 0 return 35, not 25), fixedgl as stored.
