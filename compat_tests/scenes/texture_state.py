@@ -1040,3 +1040,78 @@ def depth_errors(gl: GLModule) -> Any:
 
 
 add_scene("texture_state-depth_errors", depth_errors)
+
+
+# --- packed types and pixel transfer in texture images ---------------------------------------------
+
+PACKED_READS = (("GL_RGB", "GL_UNSIGNED_SHORT_5_6_5"), ("GL_RGBA", "GL_UNSIGNED_SHORT_4_4_4_4_REV"),
+                ("GL_BGRA", "GL_UNSIGNED_INT_8_8_8_8_REV"), ("GL_RGBA", "GL_UNSIGNED_INT_10_10_10_2"),
+                ("GL_RGB", "GL_UNSIGNED_BYTE_3_3_2"), ("GL_BGRA", "GL_UNSIGNED_SHORT_1_5_5_5_REV"))
+
+
+def packed_and_transfer(gl: GLModule) -> Any:
+    out: dict[str, Any] = {}
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGB, gl.GL_UNSIGNED_SHORT_5_6_5,
+                    np.array([0xF800, 0x07E0, 0x001F, 0x8410], dtype=np.uint16))
+    out["565"] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_2D", formats=("GL_RGBA",))}
+    for internal in ("GL_RGBA", "GL_RGB5_A1"):
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, _e(gl, internal), 4, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        _pixels(gl))
+        out[f"packed_reads_{internal}"] = {
+            f"{f}-{t}": gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, _e(gl, f), _e(gl, t), outputType=None)
+            for f, t in PACKED_READS}
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.25)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl))
+    out["transfer"] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_2D", formats=("GL_RGBA",))}
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.0)
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 0.5)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT24, 2, 1, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT,
+                    np.array([0.5, 1.0], dtype=np.float32))
+    out["depth_transfer"] = {"errors": errors(gl), **depth_state(gl)}
+    return out
+
+
+add_scene("texture_state-packed_and_transfer", packed_and_transfer)
+
+
+def copy_with_transfer(gl: GLModule) -> Any:
+    """glCopyTexImage2D applies the pixel transfer operations to the colors it reads."""
+    gl.glClearColor(0.2, 0.4, 0.6, 0.8)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.25)
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 0, 0, 2, 2, 0)
+    return {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_2D", formats=("GL_RGBA",))}
+
+
+add_scene("texture_state-copy_with_transfer", copy_with_transfer, mesa_divergence=(
+    "Mesa 22.3 (llvmpipe) glCopyTexImage2D with pixel transfer operations: the second row of the "
+    "copy reads as black (only the bias is left); the spec and fixedgl copy the cleared color"))
+
+FORMAT_TYPE_ERRORS: dict[str, Call] = {
+    "packed_wrong_format": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA,
+                                                       gl.GL_UNSIGNED_SHORT_5_6_5, None),
+    "bitmap": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_BITMAP,
+                                          None),
+    "depth_packed": lambda gl: gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, 2, 2, 0,
+                                                gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_SHORT_5_6_5, None),
+    "sub_packed_wrong_format": lambda gl: gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 1, 1, gl.GL_BGRA,
+                                                              gl.GL_UNSIGNED_BYTE_3_3_2, bytes(4)),
+    "get_packed_wrong_format": lambda gl: gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGB,
+                                                            gl.GL_UNSIGNED_SHORT_4_4_4_4),
+}
+
+
+def format_type_errors(gl: GLModule) -> Any:
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl, 4))
+    out = {}
+    for name, call in FORMAT_TYPE_ERRORS.items():
+        call(gl)
+        out[name] = {"errors": errors(gl), "level": level_state(gl, "GL_TEXTURE_2D"),
+                     "image": list(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE))}
+    return out
+
+
+add_scene("texture_state-format_type_errors", format_type_errors)

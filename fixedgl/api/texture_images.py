@@ -24,7 +24,7 @@ from fixedgl.api.framebuffer import framebuffer_of
 from fixedgl.api.textures import bound_texture
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
-from fixedgl.errors import invalid_enum, invalid_operation, invalid_value
+from fixedgl.errors import GLFailure, invalid_enum, invalid_operation, invalid_value
 from fixedgl.raster import pixels as transfer
 from fixedgl.raster.state import (
     MAX_3D_TEXTURE_LEVELS,
@@ -93,10 +93,13 @@ def _levels_for(target: int) -> int:
 
 
 def _check_pixel_format(call: str, format: int, type: int) -> None:
-    if format not in transfer.FORMATS and format != gl.GL_DEPTH_COMPONENT:
-        raise invalid_enum(f"{call}: {format!r} is not a texture image format")
-    if type not in transfer.TYPES:
-        raise invalid_enum(f"{call}: {type!r} is not a supported pixel type")
+    """Mesa's format and type check (shared with glDrawPixels and glReadPixels); the index formats
+    are not supported for textures."""
+    error = transfer.format_type_error(format, type)
+    if error != gl.GL_NO_ERROR:
+        raise GLFailure(error, f"{call}: {format!r} with {type!r} is not a pixel format and type")
+    if format in transfer.INDEX_FORMATS:
+        raise invalid_enum(f"{call}: color and stencil index data are not supported for textures")
 
 
 def _check_formats_agree(call: str, target: int, base_format: int, format: int) -> None:
@@ -145,7 +148,23 @@ def _unpack(ctx: Context, call: str, pixels: Any, sizes: tuple[int, ...], format
     # Depth data is one component: unpacked as red (the same conversions), depth in R.
     client_format = gl.GL_RED if format == gl.GL_DEPTH_COMPONENT else format
     rgba = transfer.unpack(call, pixels, width, height * depth, client_format, type, ctx.pixel_store)
+    rgba = _transferred(ctx, rgba, format == gl.GL_DEPTH_COMPONENT) if pixels is not None else rgba
     return rgba.reshape(depth, height, width, 4) if len(sizes) == 3 else rgba
+
+
+def _transferred(ctx: Context, rgba: np.ndarray, depth: bool) -> np.ndarray:
+    """The pixel transfer operations (GL 2.1 section 3.6.5) on unpacked or copied data: scale,
+    bias and maps of colors, or depth scale and bias (depth in R)."""
+    if depth:
+        state = ctx.pixel_transfer
+        if (state.depth_scale, state.depth_bias) == (1.0, 0.0):
+            return rgba
+        rgba = rgba.copy()
+        rgba[..., 0] = transfer.transfer_depth(rgba[..., 0], state)
+        return rgba
+    if ctx.pixel_transfer.color_identity:
+        return rgba
+    return transfer.transfer_color(rgba, ctx.pixel_transfer, ctx.pixel_maps)
 
 
 def _strip_border(rgba: np.ndarray, dims: int) -> np.ndarray:
@@ -317,6 +336,11 @@ def _framebuffer_rgba(ctx: Context, x: Any, y: Any, width: int, height: int, cal
     :func:`to_depth` stores exactly them."""
     x, y = convert.integer(call, x), convert.integer(call, y)
     framebuffer = framebuffer_of(ctx)
+    scaled = (ctx.pixel_transfer.depth_scale, ctx.pixel_transfer.depth_bias) != (1.0, 0.0)
+    if depth_bits and scaled:
+        rgba = np.zeros((height, width, 4))
+        rgba[..., 0] = framebuffer.read_depth(x, y, width, height)
+        return _transferred(ctx, rgba, True)
     if depth_bits:
         z24 = framebuffer.read_depth24(x, y, width, height).astype(np.int64)
         z = {16: z24 >> 8, 24: z24}.get(depth_bits, (z24 << 8) | (z24 >> 16))
@@ -324,7 +348,7 @@ def _framebuffer_rgba(ctx: Context, x: Any, y: Any, width: int, height: int, cal
         rgba = np.zeros((height, width, 4))
         rgba[..., 0] = z / top if depth_bits >= 32 else (z + 0.5) / top
         return rgba
-    return framebuffer.read_color(x, y, width, height).astype(np.float64) / 255.0
+    return _transferred(ctx, framebuffer.read_color(x, y, width, height).astype(np.float64) / 255.0, False)
 
 
 def _copy_tex_image(ctx: Context, kind: Dimensionality, call: str, target: int, level: Any,
@@ -439,30 +463,27 @@ def _read_back(image: TextureImage) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _pack(image: TextureImage, format: int, type: int) -> np.ndarray:
-    """The image as client components of ``format`` (luminance from red) and ``type``.
-
-    Mesa converts an 8-bit RGBA texture to integers exactly (32-bit integers replicate the byte);
-    any other texture, or a luminance format, goes through float32 RGBA, multiplied by the
-    integer range in float32 and rounded (so 1.0 becomes 2^32, which wraps to 0 as GL_UNSIGNED_INT
-    and to -2^31 as GL_INT)."""
+    """The image as client values of ``format`` (luminance from red) and ``type`` (packed types:
+    one word per texel), by glReadPixels' conversions (:mod:`fixedgl.raster.pixels`): Mesa
+    converts an 8-bit RGBA texture exactly, any other texture or a luminance format through
+    float32 (bytes of narrower components repeat their bits)."""
     rgba, rgba8 = _read_back(image)
     names = transfer.FORMATS[format]
+    bytewise = type in (gl.GL_UNSIGNED_INT_8_8_8_8, gl.GL_UNSIGNED_INT_8_8_8_8_REV)  # bytes as they are
+    if (image.internal_format in RGBA8_FORMATS or bytewise) and "L" not in names:
+        return transfer.pack_color(rgba8.astype(np.uint8), format, type)
     channels = [0 if name == "L" else transfer.CHANNEL[name] for name in names]
-    dtype = transfer.TYPES[type]
     if type == gl.GL_UNSIGNED_BYTE:
         return rgba8[..., channels].astype(np.uint8)
-    columns = rgba[..., channels]
-    if dtype.kind == "f" or (image.internal_format in RGBA8_FORMATS and "L" not in names):
-        return transfer.from_unit(columns, dtype)
-    bits = dtype.itemsize * 8 - (dtype.kind == "i")
-    scaled = columns.astype(np.float32) * np.float32(2.0**bits - 1.0)
-    return np.rint(scaled).astype(np.int64).astype(dtype)
+    return transfer.encode(rgba[..., channels], type)
 
 
-def _pack_depth(image: TextureImage, type: int) -> np.ndarray:
-    """A depth image as client values of ``type`` (..., 1), by Mesa's conversions of the float32
+def _pack_depth(ctx: Context, image: TextureImage, type: int) -> np.ndarray:
+    """A depth image as client values of ``type`` (..., 1), after the depth scale and bias (Mesa
+    applies them when reading depth textures back too), by Mesa's conversions of the float32
     depth: rounded to GL_UNSIGNED_SHORT, truncated (in double) to the other integer types."""
-    depth = image.texels[..., :1].astype(np.float32).astype(np.float64)
+    texels = _transferred(ctx, image.texels.astype(np.float64), True)
+    depth = texels[..., :1].astype(np.float32).astype(np.float64)
     dtype = transfer.TYPES[type]
     if dtype.kind == "f":
         return depth.astype(dtype)
@@ -493,10 +514,11 @@ def _get_tex_image(ctx: Context, target: int, level: Any, format: int, type: int
     if image is not None and depth_image != (format == gl.GL_DEPTH_COMPONENT):
         raise invalid_operation(f"{call}: {format!r} does not match the texture's format")
     if image is None:
-        data = np.zeros((0, len(transfer.FORMATS.get(format, "Z"))), dtype=transfer.TYPES[type])
+        data = np.zeros((0, len(transfer.FORMATS.get(format, "Z"))), dtype=transfer.element_type(type))
         dims: tuple[int, ...] = (0,)
     else:
-        data = _pack_depth(image, type) if format == gl.GL_DEPTH_COMPONENT else _pack(image, format, type)
+        depth_data = format == gl.GL_DEPTH_COMPONENT
+        data = _pack_depth(ctx, image, type) if depth_data else _pack(image, format, type)
         # PyOpenGL asks for the width, the height unless 1D, the depth unless 2D (cube faces too).
         dims = {gl.GL_TEXTURE_1D: (image.width,), gl.GL_TEXTURE_2D: (image.width, image.height)
                 }.get(target, (image.width, image.height, image.depth))
@@ -507,7 +529,7 @@ def _get_tex_image(ctx: Context, target: int, level: Any, format: int, type: int
             raise ValueError(f"{call}: the array holds {out.size} values, {flat.size} needed")
         out.reshape(-1)[:flat.size] = flat
         return array
-    components = data.shape[-1]
+    components = 1 if type in transfer.PACKED_TYPES else data.shape[-1]
     result = flat.reshape(dims + ((components,) if components > 1 else ()))
     if outputType is bytes and type == gl.GL_UNSIGNED_BYTE:
         return result.tobytes()
