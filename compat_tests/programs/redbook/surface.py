@@ -1,0 +1,101 @@
+"""Red Book surface.c: a lit NURBS surface (gluNewNurbsRenderer, gluNurbsSurface of a 4x4 grid of
+control points, sampling tolerance 25, GLU_FILL) with an error callback."""
+import sys
+
+import numpy as np
+from OpenGL.GL import *
+from OpenGL.GLU import *
+from OpenGL.GLUT import *
+
+ctlpoints = np.zeros((4, 4, 3), dtype=np.float32)
+showPoints = False
+theNurb = None
+
+
+def init_surface():
+    """Initializes the control points of the surface to a small hill; the control points range
+    from -3 to +3 in x, y, and z."""
+    for u in range(4):
+        for v in range(4):
+            ctlpoints[u, v, 0] = 2.0 * (u - 1.5)
+            ctlpoints[u, v, 1] = 2.0 * (v - 1.5)
+            ctlpoints[u, v, 2] = 3.0 if u in (1, 2) and v in (1, 2) else -3.0
+
+
+def nurbsError(errorCode):
+    print("Nurbs Error: %s" % gluErrorString(errorCode), file=sys.stderr)
+    sys.exit(0)
+
+
+def init():
+    global theNurb
+    mat_diffuse = [0.7, 0.7, 0.7, 1.0]
+    mat_specular = [1.0, 1.0, 1.0, 1.0]
+    mat_shininess = [100.0]
+    glClearColor(0.0, 0.0, 0.0, 0.0)
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, mat_diffuse)
+    glMaterialfv(GL_FRONT, GL_SPECULAR, mat_specular)
+    glMaterialfv(GL_FRONT, GL_SHININESS, mat_shininess)
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glEnable(GL_DEPTH_TEST)
+    glEnable(GL_AUTO_NORMAL)
+    glEnable(GL_NORMALIZE)
+    init_surface()
+    theNurb = gluNewNurbsRenderer()
+    gluNurbsProperty(theNurb, GLU_SAMPLING_TOLERANCE, 25.0)
+    gluNurbsProperty(theNurb, GLU_DISPLAY_MODE, GLU_FILL)
+    gluNurbsCallback(theNurb, GLU_ERROR, nurbsError)
+
+
+def display():
+    knots = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    glPushMatrix()
+    glRotatef(330.0, 1., 0., 0.)
+    glScalef(0.5, 0.5, 0.5)
+    gluBeginSurface(theNurb)
+    gluNurbsSurface(theNurb, knots, knots, ctlpoints, GL_MAP2_VERTEX_3)
+    gluEndSurface(theNurb)
+    if showPoints:
+        glPointSize(5.0)
+        glDisable(GL_LIGHTING)
+        glColor3f(1.0, 1.0, 0.0)
+        glBegin(GL_POINTS)
+        for point in ctlpoints.reshape(-1, 3):
+            glVertex3f(*point)
+        glEnd()
+        glEnable(GL_LIGHTING)
+    glPopMatrix()
+    glFlush()
+
+
+def reshape(w, h):
+    glViewport(0, 0, w, h)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(45.0, w / h, 3.0, 8.0)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    glTranslatef(0.0, 0.0, -5.0)
+
+
+def keyboard(key, x, y):
+    global showPoints
+    if key in (b'c', b'C'):
+        showPoints = not showPoints
+        glutPostRedisplay()
+    elif key == b'\x1b':
+        sys.exit(0)
+
+
+glutInit(sys.argv)
+glutInitDisplayMode(GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH)
+glutInitWindowSize(500, 500)
+glutInitWindowPosition(100, 100)
+glutCreateWindow(sys.argv[0].encode())
+init()
+glutReshapeFunc(reshape)
+glutDisplayFunc(display)
+glutKeyboardFunc(keyboard)
+glutMainLoop()
