@@ -257,11 +257,20 @@ class Context:
             self.lighting_version += 1
 
     # --- color material: the one place current color flows into the material --------------
+    # The per-vertex attributes, set without the general setter's comparisons (a call each).
+    def set_current_normal(self, normal: tuple[float, float, float]) -> None:
+        self._current = self._current.with_normal(normal)
+        self.attribute_version += 1
+
+    def set_current_texture_coords(self, coords: Vec4) -> None:
+        self._current = self._current.with_texture_coords(coords)
+
     def set_current_color(self, rgba: Vec4) -> None:
-        self.current = self.current._replace(color=rgba)
+        self._current = self._current.with_color(rgba)
+        self.attribute_version += 1
         # Inside glBegin/glEnd the tracked terms come from each vertex's color; the material
         # records are brought up to date once, at glEnd.
-        if self.enabled[gl.GL_COLOR_MATERIAL] and self.begin_mode is None:
+        if self.begin_mode is None and self.enabled[gl.GL_COLOR_MATERIAL]:
             self.apply_color_material()
 
     def apply_color_material(self) -> None:

@@ -63,9 +63,16 @@ class EntryPoint:
     def __get__(self, instance: Any, owner: Any = None) -> Any:
         return self  # behave like a plain function stored on a class
 
+    # A shortcut for the well-formed calls of a per-vertex command (``fast(ctx, args)`` does the
+    # whole job and returns True, or returns False and the call takes the general path); see
+    # :mod:`fixedgl.api.immediate`. None: every call takes the general path.
+    fast: Callable[[Context, tuple[Any, ...]], bool] | None = None
+
     def __call__(self, *args: Any) -> Any:
         ctx = current_context()
         compiling = ctx.lists.compiling
+        if compiling is None and self.fast is not None and self.fast(ctx, args):
+            return None
         if compiling is not None and self.listable:
             recorded = self.record(args) if self.record else tuple(_frozen(a) for a in args)
             compiling.commands.append((self, recorded))

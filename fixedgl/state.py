@@ -134,6 +134,16 @@ class CurrentState(NamedTuple):
     fog_coord: float = 0.0
     index: float = 1.0
 
+    # ``_replace`` for the attributes set per vertex, at a fraction of its cost.
+    def with_color(self, color: Vec4) -> CurrentState:
+        return tuple.__new__(CurrentState, (color, *self[1:]))
+
+    def with_normal(self, normal: Vec3) -> CurrentState:
+        return tuple.__new__(CurrentState, (*self[:2], normal, *self[3:]))
+
+    def with_texture_coords(self, coords: Vec4) -> CurrentState:
+        return tuple.__new__(CurrentState, (*self[:3], coords, *self[4:]))
+
 
 # Capabilities glEnable accepts and their initial values. Those not listed here are GL_INVALID_ENUM.
 CAPABILITIES: dict[int, bool] = {

@@ -486,3 +486,30 @@ def test_immediate_primitives_drawn_together_draw_what_they_draw_alone(polygon_m
     assert alone_batches == 12 and batches == 4  # per pass: 4 + 2 primitives, split by glMaterial
     assert (alone_frame[..., :3] != 0).any() and np.array_equal(alone_frame, frame)
     assert alone_stream.any() and np.array_equal(alone_stream.view(np.uint32), stream.view(np.uint32))
+
+
+def test_per_vertex_shortcuts_store_what_the_general_path_stores():
+    """glColor/glNormal/glTexCoord/glVertex given Python floats (the shortcut) and numpy floats
+    (the general path) leave the same state and record the same vertices."""
+    results = []
+    for number in (float, np.float64):
+        fixedgl.make_current(fixedgl.Context(8, 8))
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glColor3f(number(0.25), number(0.5), number(0.75))  # outside: the material follows
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glNormal3f(number(0.0), number(0.6), number(0.8))
+        gl.glTexCoord2d(number(0.5), number(0.25))
+        gl.glColor4f(number(0.1), number(0.2), number(0.3), number(0.4))
+        gl.glVertex2f(number(1.0), number(2.0))
+        gl.glVertex3d(number(1.0), number(2.0), number(3.0))
+        gl.glVertex4f(number(1.0), number(2.0), number(3.0), number(2.0))
+        ctx = fixedgl.current_context()
+        batch = ctx.immediate.to_batch(ctx.immediate_materials)
+        gl.glEnd()
+        results.append((batch.positions.tolist(), batch.colors.tolist(), batch.normals.tolist(),
+                        batch.texcoords.tolist(), gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE).tolist(),
+                        gl.glGetFloatv(gl.GL_CURRENT_COLOR).tolist(), ctx.version > 0))
+    fixedgl.make_current(None)
+    assert results[0] == results[1]
+    assert results[0][0] == [[1, 2, 0, 1], [1, 2, 3, 1], [1, 2, 3, 2]]
+    assert np.allclose(results[0][4], (0.1, 0.2, 0.3, 0.4))  # glEnd: tracking the last color

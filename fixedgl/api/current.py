@@ -56,12 +56,12 @@ def _store_color(ctx: Context, rgba: tuple[float, ...]) -> None:
 
 
 def _store_normal(ctx: Context, normal: tuple[float, ...]) -> None:
-    ctx.current = ctx.current._replace(normal=normal)
+    ctx.set_current_normal(normal)  # type: ignore[arg-type]
 
 
 def _store_texcoord(ctx: Context, coords: tuple[float, ...]) -> None:
     """Missing coordinates take the defaults of (s, t, r, q) = (0, 0, 0, 1)."""
-    ctx.current = ctx.current._replace(texture_coords=coords + (0.0, 0.0, 0.0, 1.0)[len(coords):])
+    ctx.set_current_texture_coords(coords + (0.0, 0.0, 0.0, 1.0)[len(coords):])  # type: ignore[arg-type]
 
 
 def _variants(prefix: str, sizes: tuple[int, ...], kinds: tuple[str, ...], normalized: bool,
@@ -111,6 +111,28 @@ TEXCOORD_FUNCTIONS = _variants("glTexCoord", (1, 2, 3, 4), ("s", "i", "f", "d"),
 # every batch, so glSecondaryColor does draw the queue first.
 for _command in (*COLOR_FUNCTIONS.values(), *NORMAL_FUNCTIONS.values(), *TEXCOORD_FUNCTIONS.values()):
     _command.flushes_vertices = False
+
+
+def _fast(size: int, store: Callable[[Context, tuple[float, ...]], None]) -> Callable[..., bool]:
+    """The float forms given Python floats (what nearly every call is): stored without the
+    general path's conversions, which would return them unchanged."""
+    def fast(ctx: Context, args: tuple[Any, ...]) -> bool:
+        if len(args) != size:
+            return False
+        for a in args:
+            if type(a) is not float:
+                return False
+        store(ctx, args)
+        return True
+
+    return fast
+
+
+for _functions, _store in ((COLOR_FUNCTIONS, _store_color), (NORMAL_FUNCTIONS, _store_normal),
+                           (TEXCOORD_FUNCTIONS, _store_texcoord)):
+    for _name, _command in _functions.items():
+        if _name[-1] in FLOAT_KINDS:
+            _command.fast = _fast(int(_name[-2]), _store)
 FOG_COORD_FUNCTIONS = _single_variants("glFogCoord", FLOAT_KINDS, _store_fog_coord)
 INDEX_FUNCTIONS = _single_variants("glIndex", ("s", "i", "f", "d", "ub"), _store_index)
 

@@ -77,7 +77,28 @@ def _vertex_function(name: str, size: int, vector_form: bool) -> Callable[..., N
 
     impl.__name__ = impl.__qualname__ = name
     impl.__doc__ = f"Specify a vertex from {size} coordinates{' (a sequence)' * vector_form}."
-    return entry_point(inside_begin=True)(impl)
+    command = entry_point(inside_begin=True)(impl)
+    if name[-1] in "fd":
+        command.fast = _fast_vertex(size)
+    return command
+
+
+def _fast_vertex(size: int) -> Callable[[Context, tuple[Any, ...]], bool]:
+    """glVertex{size}{f,d} between glBegin and glEnd with Python numbers: record it at once."""
+    padding = (0.0, 1.0)[size - 2:]
+
+    def fast(ctx: Context, args: tuple[Any, ...]) -> bool:
+        batch = ctx.immediate
+        if batch is None or len(args) != size:
+            return False
+        for a in args:
+            if type(a) is not float and type(a) is not int:
+                return False
+        batch.positions.append(args + padding)
+        batch.attributes.append(ctx.current)
+        return True
+
+    return fast
 
 
 VERTEX_FUNCTIONS = {
