@@ -1115,3 +1115,29 @@ def format_type_errors(gl: GLModule) -> Any:
 
 
 add_scene("texture_state-format_type_errors", format_type_errors)
+
+
+def images_in_lists(gl: GLModule) -> Any:
+    """glTex(Sub)Image* in a display list keep their data as unpacked when compiled (the unpack
+    modes of that moment), and the pixel transfer of the moment they run."""
+    data = np.arange(60, dtype=np.uint8) * 4
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 5)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 1)
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 3, 2, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, data)
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 1, 2, 1, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, data[30:])
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data[8:])
+    gl.glEndList()
+    before = level_state(gl, "GL_TEXTURE_2D")
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 0)
+    gl.glPixelTransferf(gl.GL_BLUE_SCALE, 0.5)
+    gl.glCallList(1)
+    return {"errors": errors(gl), "before": before, "level": level_state(gl, "GL_TEXTURE_2D"),
+            "image": read_back(gl, "GL_TEXTURE_2D", formats=("GL_RGBA",)),
+            "image_1d": read_back(gl, "GL_TEXTURE_1D", formats=("GL_RGBA",))}
+
+
+add_scene("texture_state-images_in_lists", images_in_lists)

@@ -22,7 +22,7 @@ from fixedgl import constants as gl
 from fixedgl import convert
 from fixedgl.api.framebuffer import framebuffer_of
 from fixedgl.api.textures import bound_texture
-from fixedgl.context import Context
+from fixedgl.context import Context, current_context
 from fixedgl.entry import entry_point
 from fixedgl.errors import GLFailure, invalid_enum, invalid_operation, invalid_value
 from fixedgl.raster import pixels as transfer
@@ -141,13 +141,48 @@ def _store(ctx: Context, target: int, level: int, image: TextureImage) -> Textur
     return texture
 
 
+@dataclass(frozen=True)
+class CompiledImage:
+    """Image data a display list holds: unpacked when the list is compiled, with the unpack modes
+    of that moment (GL 2.1 section 5.4), as :func:`fixedgl.raster.pixels.unpack_groups` gives it."""
+
+    groups: np.ndarray
+
+
+def _client_format(format: int) -> int:
+    """Depth data is one component: unpacked as red (the same conversions), depth in R."""
+    return gl.GL_RED if format == gl.GL_DEPTH_COMPONENT else format
+
+
+def _recorder(call: str, sizes_at: tuple[int, ...], format_at: int) -> Any:
+    """The ``record`` of a glTex(Sub)Image call whose sizes, format, type and data are at these
+    positions: the data unpacked now, if the call can use it (an erroring call keeps its
+    arguments, and gives its error when the list is executed)."""
+
+    def record(args: tuple[Any, ...]) -> tuple[Any, ...]:
+        format, type, data = args[format_at:format_at + 3]
+        sizes = [convert.integer(call, args[i]) for i in sizes_at]
+        width, height, depth = (*sizes, 1, 1)[:3]
+        if (data is None or min(sizes) <= 0 or transfer.format_type_error(format, type) != gl.GL_NO_ERROR
+                or format in transfer.INDEX_FORMATS):
+            return args
+        groups = transfer.unpack_groups(call, data, width, height * depth, _client_format(format), type,
+                                        current_context().pixel_store)
+        return (*args[:format_at + 2], CompiledImage(groups), *args[format_at + 3:])
+
+    return record
+
+
 def _unpack(ctx: Context, call: str, pixels: Any, sizes: tuple[int, ...], format: int,
             type: int) -> np.ndarray:
     """Client data as RGBA, (depth, height, width, 4) for 3D images, else (height, width, 4)."""
     width, height, depth = (*sizes, 1, 1)[:3]
-    # Depth data is one component: unpacked as red (the same conversions), depth in R.
-    client_format = gl.GL_RED if format == gl.GL_DEPTH_COMPONENT else format
-    rgba = transfer.unpack(call, pixels, width, height * depth, client_format, type, ctx.pixel_store)
+    client_format = _client_format(format)
+    if isinstance(pixels, CompiledImage):
+        unit = transfer.groups_to_unit(pixels.groups, type)
+        rgba = np.clip(transfer.to_rgba(transfer.FORMATS[client_format], unit), 0.0, 1.0)
+    else:
+        rgba = transfer.unpack(call, pixels, width, height * depth, client_format, type, ctx.pixel_store)
     rgba = _transferred(ctx, rgba, format == gl.GL_DEPTH_COMPONENT) if pixels is not None else rgba
     return rgba.reshape(depth, height, width, 4) if len(sizes) == 3 else rgba
 
@@ -223,7 +258,7 @@ def _depth_texels(rgba: np.ndarray, bits: int) -> np.ndarray:
     return np.stack([z, z, z, np.ones_like(z)], axis=-1).astype(np.float32)
 
 
-@entry_point()
+@entry_point(record=_recorder("glTexImage1D", (3,), 5))
 def glTexImage1D(ctx: Context, target: int, level: int, internalformat: int, width: int, border: int,
                  format: int, type: int, pixels: Any = None) -> None:
     """Specify a level of the 1D texture of the active unit (GL_PROXY_TEXTURE_1D: check only)."""
@@ -231,7 +266,7 @@ def glTexImage1D(ctx: Context, target: int, level: int, internalformat: int, wid
                pixels)
 
 
-@entry_point()
+@entry_point(record=_recorder("glTexImage2D", (3, 4), 6))
 def glTexImage2D(ctx: Context, target: int, level: int, internalformat: int, width: int, height: int,
                  border: int, format: int, type: int, pixels: Any = None) -> None:
     """Specify a level of the 2D texture or of a cube-map face of the active unit (a proxy target:
@@ -240,7 +275,7 @@ def glTexImage2D(ctx: Context, target: int, level: int, internalformat: int, wid
                format, type, pixels)
 
 
-@entry_point()
+@entry_point(record=_recorder("glTexImage3D", (3, 4, 5), 7))
 def glTexImage3D(ctx: Context, target: int, level: int, internalformat: int, width: int, height: int,
                  depth: int, border: int, format: int, type: int, pixels: Any = None) -> None:
     """Specify a level of the 3D texture of the active unit (GL_PROXY_TEXTURE_3D: check only)."""
@@ -303,14 +338,14 @@ def _tex_sub_image(ctx: Context, kind: Dimensionality, call: str, target: int, l
     _replace_region(ctx, int(target), level, texture, image, offsets, rgba)
 
 
-@entry_point()
+@entry_point(record=_recorder("glTexSubImage1D", (3,), 4))
 def glTexSubImage1D(ctx: Context, target: int, level: int, xoffset: int, width: int, format: int, type: int,
                     pixels: Any) -> None:
     """Replace texels of an existing level of the 1D texture."""
     _tex_sub_image(ctx, DIMS[1], "glTexSubImage1D", target, level, (xoffset,), (width,), format, type, pixels)
 
 
-@entry_point()
+@entry_point(record=_recorder("glTexSubImage2D", (4, 5), 6))
 def glTexSubImage2D(ctx: Context, target: int, level: int, xoffset: int, yoffset: int, width: int,
                     height: int, format: int, type: int, pixels: Any) -> None:
     """Replace a rectangle of an existing level of the 2D texture or of a cube-map face."""
@@ -318,7 +353,7 @@ def glTexSubImage2D(ctx: Context, target: int, level: int, xoffset: int, yoffset
                    format, type, pixels)
 
 
-@entry_point()
+@entry_point(record=_recorder("glTexSubImage3D", (5, 6, 7), 8))
 def glTexSubImage3D(ctx: Context, target: int, level: int, xoffset: int, yoffset: int, zoffset: int,
                     width: int, height: int, depth: int, format: int, type: int, pixels: Any) -> None:
     """Replace a box of an existing level of the 3D texture."""
