@@ -488,3 +488,26 @@ def test_generic_names_are_recorded_in_display_lists():
     gl.glCallList(name)
     assert list(gl.glGetFloatv(gl.GL_CURRENT_COLOR)) == [0, 1, 0, 1]
     assert list(gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)[3]) == [1, 2, 3, 1]
+
+
+def test_every_advertised_extension_is_provided():
+    """GL_EXTENSIONS lists no extension whose functions fixedgl lacks (its glInit* check, which
+    looks at the functions, says True), and GL_VERSION is the last version fully provided."""
+    from fixedgl.api.strings import EXTENSIONS
+
+    fixedgl.make_current(fixedgl.Context(4, 4))
+    advertised = gl.glGetString(gl.GL_EXTENSIONS).decode().split()
+    assert advertised == list(EXTENSIONS)
+    checked = 0
+    for name in advertised:
+        vendor, _, extension = name[3:].partition("_")
+        if importlib.util.find_spec(f"OpenGL.raw.GL.{vendor}.{extension}") is None:
+            continue  # PyOpenGL has no module for it
+        module = importlib.import_module(f"fixedgl.GL.{vendor}.{extension}")
+        checks = [getattr(module, attr) for attr in dir(module) if attr.startswith("glInit")]
+        assert checks and all(check() is True for check in checks), name
+        checked += 1
+    assert checked > 20
+    assert gl.glGetString(gl.GL_VERSION).startswith(b"1.5 ")
+    assert gl.glInitGl15VERSION() is True
+    fixedgl.make_current(None)
