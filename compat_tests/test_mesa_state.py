@@ -26,6 +26,9 @@ FIXEDGL_OPEN_BUGS: dict[str, str] = {
     "texture_state-combine-add_signed_scaled": (
         "GL_ADD_SIGNED x2 lands exactly on 0.5/255 for some pixels: llvmpipe's combiner rounds that "
         "tie up to 1, fixedgl's float combiner and conversion give 0"),
+    "texture_state-drawn-texture_3d_over_1d": (
+        "3D (and cube map) textures are state only: fixedgl draws nothing for an enabled 3D texture, "
+        "Mesa samples it"),
     "texture_state-depth_copies_rounding": (
         "glCopyTexImage2D of a depth buffer holding 13631487 (cleared to 0.8125) into a 24-bit depth "
         "texture: Mesa stores 13631488 (through float), fixedgl copies the integer"),

@@ -1141,3 +1141,105 @@ def images_in_lists(gl: GLModule) -> Any:
 
 
 add_scene("texture_state-images_in_lists", images_in_lists)
+
+
+# --- which levels and targets unit 0 draws --------------------------------------------------------
+
+LEVEL_COLORS = ((255, 0, 0, 255), (0, 255, 0, 255), (0, 0, 255, 255), (255, 255, 0, 255),
+                (0, 255, 255, 255), (255, 0, 255, 255))
+
+
+def _mipmapped(gl: GLModule, first: int = 0, size: int = 16) -> None:
+    """A 2D texture whose levels ``first``.. are solid colors (level k: LEVEL_COLORS[k])."""
+    level, width = first, size
+    while width >= 1:
+        data = np.tile(np.array(LEVEL_COLORS[level], dtype=np.uint8), width * width)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, level, gl.GL_RGBA, width, width, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        data)
+        level, width = level + 1, width // 2
+
+
+def _drawn_quad(setup: Callable[[GLModule], None]) -> SceneFunction:
+    """The 4x4 framebuffer covered by a quad textured over [0, 1]^2 after ``setup``: its pixels."""
+
+    def run(gl: GLModule) -> Any:
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        setup(gl)
+        gl.glBegin(gl.GL_QUADS)
+        for s, t in ((0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex2f(2.0 * s - 1.0, 2.0 * t - 1.0)
+        gl.glEnd()
+        pixels = gl.glReadPixels(0, 0, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+        return {"errors": errors(gl), "pixels": list(pixels)}
+
+    return run
+
+
+def _param(name: str, value: float | str) -> Callable[[GLModule], None]:
+    def setup(gl: GLModule) -> None:
+        if isinstance(value, str):
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, _e(gl, name), _e(gl, value))
+        else:
+            gl.glTexParameterf(gl.GL_TEXTURE_2D, _e(gl, name), value)
+
+    return setup
+
+
+def _one_level(gl: GLModule) -> None:
+    """Only level 0 of a texture with the default (mipmap) minification filter."""
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _pixels(gl, 4))
+    gl.glEnable(gl.GL_TEXTURE_2D)
+
+
+def _mipmaps(first: int = 0, filter: str = "GL_NEAREST_MIPMAP_NEAREST") -> Callable[[GLModule], None]:
+    def setup(gl: GLModule) -> None:
+        _mipmapped(gl, first)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, _e(gl, filter))
+        gl.glEnable(gl.GL_TEXTURE_2D)
+
+    return setup
+
+
+def _texture_1d(also: str | None = None) -> Callable[[GLModule], None]:
+    def setup(gl: GLModule) -> None:
+        gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                        _pixels(gl, 4))
+        gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP_TO_BORDER)
+        gl.glEnable(gl.GL_TEXTURE_1D)
+        if also == "GL_TEXTURE_2D":
+            _one_level(gl)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        elif also == "GL_TEXTURE_3D":
+            gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 1, 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                            _pixels(gl, 1))
+            gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+            gl.glEnable(gl.GL_TEXTURE_3D)
+
+    return setup
+
+
+DRAWN_SCENES: dict[str, Callable[[GLModule], None]] = {
+    "one_level_mipmap_filter": _one_level,
+    "one_level_max_level_0": _with(_one_level, _param("GL_TEXTURE_MAX_LEVEL", 0.0)),
+    "mipmaps": _mipmaps(),
+    "mipmaps_linear": _mipmaps(filter="GL_LINEAR_MIPMAP_LINEAR"),
+    "base_level_1": _with(_mipmaps(1), _param("GL_TEXTURE_BASE_LEVEL", 1.0)),
+    "base_level_missing": _with(_mipmaps(), _param("GL_TEXTURE_BASE_LEVEL", 9.0)),
+    "max_level_1": _with(_mipmaps(), _param("GL_TEXTURE_MAX_LEVEL", 1.0)),
+    "base_above_max": _with(_mipmaps(), _param("GL_TEXTURE_BASE_LEVEL", 2.0),
+                            _param("GL_TEXTURE_MAX_LEVEL", 1.0)),
+    "min_lod_3": _with(_mipmaps(), _param("GL_TEXTURE_MIN_LOD", 3.0)),
+    "max_lod_1": _with(_mipmaps(), _param("GL_TEXTURE_MAX_LOD", 1.0)),
+    "lod_bias_param": _with(_mipmaps(), _param("GL_TEXTURE_LOD_BIAS", -1.0)),
+    "lod_bias_env": _with(_mipmaps(), lambda gl: gl.glTexEnvf(gl.GL_TEXTURE_FILTER_CONTROL,
+                                                              gl.GL_TEXTURE_LOD_BIAS, 1.0)),
+    "texture_1d": _texture_1d(),
+    "texture_2d_over_1d": _texture_1d("GL_TEXTURE_2D"),
+    "unit_1_only": _with(lambda gl: gl.glActiveTexture(gl.GL_TEXTURE1), _one_level,
+                         lambda gl: gl.glActiveTexture(gl.GL_TEXTURE0)),
+}
+for _name, _setup in DRAWN_SCENES.items():
+    add_scene(f"texture_state-drawn-{_name}", _drawn_quad(_setup))
+add_scene("texture_state-drawn-texture_3d_over_1d", _drawn_quad(_texture_1d("GL_TEXTURE_3D")))

@@ -99,13 +99,28 @@ def interpolate(fragments: Fragments, values: np.ndarray, weights: np.ndarray | 
     return np.einsum("nk,nkc->nc", weights, gathered)
 
 
+# Unit 0's targets in GL's precedence (GL 2.1 section 3.8.15): the cube map over 3D over 2D over
+# 1D. 2D and 1D textures are drawn; an enabled 3D or cube map texture is state only (nothing drawn).
+TARGET_PRECEDENCE = (gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_3D, gl.GL_TEXTURE_2D, gl.GL_TEXTURE_1D)
+DRAWN_TARGETS = (gl.GL_TEXTURE_2D, gl.GL_TEXTURE_1D)
+
+
+def sampled_texture(ctx: Context) -> tuple[TextureObject, int] | None:
+    """The texture unit 0 samples and its target, or None (no target enabled, the enabled one is
+    incomplete, or it is a 3D or cube map texture). The other units are state only."""
+    for target in TARGET_PRECEDENCE:
+        if ctx.enabled[(0, target)]:
+            if target not in DRAWN_TARGETS:
+                return None
+            texture = ctx.textures.get(target, ctx.texture_units[0].bindings.name(target))
+            return (texture, target) if texture.complete() else None
+    return None
+
+
 def active_texture(ctx: Context) -> TextureObject | None:
-    """The texture GL_TEXTURE_2D of unit 0 samples, or None (disabled, or the bound texture is
-    incomplete). The other units, targets and texture generation are state only."""
-    if not ctx.enabled[(0, gl.GL_TEXTURE_2D)]:
-        return None
-    texture = ctx.textures.get(gl.GL_TEXTURE_2D, ctx.texture_units[0].bindings.name(gl.GL_TEXTURE_2D))
-    return texture if texture.complete() else None
+    """The texture unit 0 samples (see :func:`sampled_texture`), or None."""
+    sampled = sampled_texture(ctx)
+    return None if sampled is None else sampled[0]
 
 
 def needs_lod(texture: TextureObject | None) -> bool:
@@ -124,7 +139,8 @@ def _lod(fragments: Fragments, texcoords: np.ndarray, gathered: np.ndarray | Non
     lod_weights = fragments.lod_weights() if needs_lod(texture) else None
     if lod_weights is None:
         return None
-    base = texture.levels[0]
+    base = texture.base_image()
+    assert base is not None
     scale = np.array([base.width, base.height], dtype=np.float64)
     coords = []
     for weights in lod_weights:
@@ -141,24 +157,31 @@ def _lod(fragments: Fragments, texcoords: np.ndarray, gathered: np.ndarray | Non
 def shade(ctx: Context, fragments: Fragments, primitives: WindowPrimitives) -> np.ndarray:
     """The color of each fragment after texturing and the color sum: (n, 4) float32 in [0, 1]."""
     color = interpolate(fragments, primitives.primary).astype(np.float32)
-    texture = active_texture(ctx)
-    if texture is not None:
+    sampled = sampled_texture(ctx)
+    if sampled is not None:
+        texture, target = sampled
         source = primitives.texcoords
         if source.strides[0] == 0 and source.strides[1] == 0:  # one constant coordinate
             texcoords, gathered = np.broadcast_to(source[0, 0, [0, 1, 3]], (*source.shape[:2], 3)), None
         else:  # s, t, q, gathered once for the coordinates and their derivatives
             texcoords = source[..., [0, 1, 3]]
-            gathered = texcoords[fragments.prim]
+        if target == gl.GL_TEXTURE_1D:  # one row: t at its middle (t / q = 0.5), no t derivative
+            texcoords = texcoords.copy()
+            texcoords[..., 1] = 0.5 * texcoords[..., 2]
+        gathered = None if source.strides[0] == 0 and source.strides[1] == 0 else texcoords[fragments.prim]
         coords = interpolate(fragments, texcoords, gathered=gathered)
         with np.errstate(divide="ignore", invalid="ignore"):
             q = np.where(coords[:, 2] == 0, 1.0, coords[:, 2])
             s, t = coords[:, 0] / q, coords[:, 1] / q
-        texel = sample(texture, s, t, _lod(fragments, texcoords, gathered, texture))
         env = ctx.texture_units[0].env
+        texel = sample(texture, s, t, _lod(fragments, texcoords, gathered, texture),
+                       env.lod_bias + texture.params.lod_bias)
         if env.mode == gl.GL_COMBINE:
             color = combine(env, color, texel, color)
         else:
-            color = apply_env(env.mode, texture.levels[0].base_format, color, texel, env.color)
+            base = texture.base_image()
+            assert base is not None
+            color = apply_env(env.mode, base.base_format, color, texel, env.color)
     if ctx.enabled[gl.GL_LIGHTING] or ctx.enabled[gl.GL_COLOR_SUM]:
         secondary = interpolate(fragments, primitives.secondary)
         color = color.copy()

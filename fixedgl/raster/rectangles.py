@@ -68,7 +68,7 @@ def _textured(ctx: Context, colors: np.ndarray) -> np.ndarray:
     q = q if q != 0 else 1.0
     texel = sample(texture, np.array([s / q]), np.array([t / q]), None)
     env = ctx.texture_units[0].env
-    return apply_env(env.mode, texture.levels[0].base_format, colors,
+    return apply_env(env.mode, texture.levels[texture.params.base_level].base_format, colors,
                      np.broadcast_to(texel, colors.shape), env.color)
 
 

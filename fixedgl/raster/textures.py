@@ -237,16 +237,30 @@ class TextureObject:
             return self.faces.setdefault(image_target, {})
         return self.levels
 
+    def base_image(self) -> TextureImage | None:
+        """The GL_TEXTURE_BASE_LEVEL image (sampling's level 0)."""
+        return self.levels.get(self.params.base_level)
+
+    def top_level(self) -> int:
+        """The last mipmap level sampling uses: q = min(base + log2 of the largest size, max level)."""
+        base = self.base_image()
+        assert base is not None
+        return min(self.params.base_level + mip_levels(base.width, base.height) - 1, self.params.max_level)
+
     def complete(self) -> bool:
-        """Whether texturing with this object is possible (GL 2.1 section 3.8.10)."""
-        base = self.levels.get(0)
+        """Whether texturing with this object is possible (GL 2.1 section 3.8.10): the base level
+        exists, and with a mipmap filter every level base + 1 .. q has its size and format."""
+        base = self.base_image()
         if base is None or base.width == 0 or base.height == 0:
             return False
         if self.params.min_filter not in MIPMAP_FILTERS:
             return True
-        for level in range(1, mip_levels(base.width, base.height)):
+        first = self.params.base_level
+        if first > self.params.max_level:
+            return False
+        for level in range(first + 1, self.top_level() + 1):
             image = self.levels.get(level)
-            expected = (max(base.width >> level, 1), max(base.height >> level, 1))
+            expected = (max(base.width >> (level - first), 1), max(base.height >> (level - first), 1))
             if image is None or (image.width, image.height) != expected or \
                     image.internal_format != base.internal_format:
                 return False
@@ -465,13 +479,19 @@ def sample_level(image: TextureImage, s: np.ndarray, t: np.ndarray, linear: bool
             + (1 - alpha) * beta * t01 + alpha * beta * t11)
 
 
-def sample(texture: TextureObject, s: np.ndarray, t: np.ndarray, lod: np.ndarray | None) -> np.ndarray:
+def sample(texture: TextureObject, s: np.ndarray, t: np.ndarray, lod: np.ndarray | None,
+           bias: float = 0.0) -> np.ndarray:
     """Texel colors of a complete texture at (s, t) with level of detail ``lod`` (None: 0, i.e.
-    magnification); (n, 4) float32."""
+    magnification), plus ``bias`` (the unit's and the texture's GL_TEXTURE_LOD_BIAS), clamped to
+    GL_TEXTURE_MIN_LOD..MAX_LOD; levels count from GL_TEXTURE_BASE_LEVEL up to :meth:`top_level`.
+    (n, 4) float32."""
     params = texture.params
-    base = texture.levels[0]
+    base = texture.base_image()
+    assert base is not None
     n = len(s)
     lod = np.zeros(n) if lod is None else lod
+    if bias or params.min_lod > -1000.0 or params.max_lod < 1000.0:
+        lod = np.clip(lod + bias, params.min_lod, params.max_lod)
     # Magnification where lod <= c (GL 2.1 section 3.8.8).
     c = 0.5 if params.mag_filter == gl.GL_LINEAR and params.min_filter in (
         gl.GL_NEAREST_MIPMAP_NEAREST, gl.GL_NEAREST_MIPMAP_LINEAR) else 0.0
@@ -488,18 +508,19 @@ def sample(texture: TextureObject, s: np.ndarray, t: np.ndarray, lod: np.ndarray
         result[minify] = sample_level(base, s[minify], t[minify], min_filter == gl.GL_LINEAR, params)
         return result
     linear = min_filter in (gl.GL_LINEAR_MIPMAP_NEAREST, gl.GL_LINEAR_MIPMAP_LINEAR)
-    top = mip_levels(base.width, base.height) - 1
+    first_level = params.base_level
+    top = texture.top_level() - first_level  # levels above the base
     lam = lod[minify]
     if min_filter in (gl.GL_NEAREST_MIPMAP_NEAREST, gl.GL_LINEAR_MIPMAP_NEAREST):
         level = np.where(lam <= 0.5, 0, np.ceil(lam + 0.5) - 1)
-        result[minify] = _by_level(texture, np.clip(level, 0, top).astype(int), s[minify], t[minify],
-                                   linear)
+        result[minify] = _by_level(texture, first_level + np.clip(level, 0, top).astype(int), s[minify],
+                                   t[minify], linear)
         return result
     first = np.clip(np.floor(lam), 0, top).astype(int)
     second = np.minimum(first + 1, top)
     weight = np.where(lam >= top, 0.0, lam - np.floor(lam))[:, None].astype(np.float32)
-    a = _by_level(texture, first, s[minify], t[minify], linear)
-    b = _by_level(texture, second, s[minify], t[minify], linear)
+    a = _by_level(texture, first_level + first, s[minify], t[minify], linear)
+    b = _by_level(texture, first_level + second, s[minify], t[minify], linear)
     result[minify] = (1 - weight) * a + weight * b
     return result
 
