@@ -1243,3 +1243,21 @@ DRAWN_SCENES: dict[str, Callable[[GLModule], None]] = {
 for _name, _setup in DRAWN_SCENES.items():
     add_scene(f"texture_state-drawn-{_name}", _drawn_quad(_setup))
 add_scene("texture_state-drawn-texture_3d_over_1d", _drawn_quad(_texture_1d("GL_TEXTURE_3D")))
+
+
+def generated_mipmaps(gl: GLModule) -> Any:
+    """GL_GENERATE_MIPMAP builds the levels above the base level, up to GL_TEXTURE_MAX_LEVEL."""
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BASE_LEVEL, 1)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_LEVEL, 3)
+    data = np.array([0, 64, 128, 255] * 16, dtype=np.uint8)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 8, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data)
+    out = {"errors": errors(gl)}
+    for level in range(5):
+        out[f"level{level}"] = {p: gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, level, _e(gl, p))
+                                for p in ("GL_TEXTURE_WIDTH", "GL_TEXTURE_HEIGHT")}
+    out["image3"] = read_back(gl, "GL_TEXTURE_2D", 3, formats=("GL_RGBA",))
+    return out
+
+
+add_scene("texture_state-generated_mipmaps", generated_mipmaps)

@@ -132,10 +132,19 @@ def legal_size(kind: Dimensionality, target: int, level: int, sizes: tuple[int, 
     return not _is_cube(target) or sizes[0] == sizes[1]
 
 
+def _regenerates(texture: TextureObject, target: int, level: int) -> bool:
+    """Whether writing ``level`` rebuilds the mipmaps: GL_GENERATE_MIPMAP on and the base level of
+    a color 1D or 2D texture written (3D and cube map mipmaps are not generated: state only)."""
+    base = texture.base_image()
+    return (texture.params.generate_mipmap and level == texture.params.base_level
+            and target in (gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D)
+            and base is not None and base.base_format != gl.GL_DEPTH_COMPONENT)
+
+
 def _store(ctx: Context, target: int, level: int, image: TextureImage) -> TextureObject:
     texture = bound_texture(ctx, object_target(target))
     texture.images(target)[level] = image
-    if level == 0 and texture.params.generate_mipmap and target in (gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D) \
+    if _regenerates(texture, target, level) \
             and image.width and image.height:
         generate_mipmaps(texture)
     return texture
@@ -321,7 +330,7 @@ def _replace_region(ctx: Context, target: int, level: int, texture: TextureObjec
     else:
         texels[y:y + block.shape[0], x:x + block.shape[1]] = block
     texture.images(target)[level] = replace(image, texels=texels)
-    if level == 0 and texture.params.generate_mipmap and target in (gl.GL_TEXTURE_1D, gl.GL_TEXTURE_2D):
+    if _regenerates(texture, target, level):
         generate_mipmaps(texture)
 
 

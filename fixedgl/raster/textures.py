@@ -385,9 +385,12 @@ def to_internal(rgba: np.ndarray, base_format: int, internal_format: int = gl.GL
 
 
 def generate_mipmaps(texture: TextureObject) -> None:
-    """Levels 1..q from level 0 by 2x2 box filtering (GL_GENERATE_MIPMAP)."""
-    image = texture.levels[0]
-    for level in range(1, mip_levels(image.width, image.height)):
+    """Levels base + 1 .. up to 1 x 1 (at most GL_TEXTURE_MAX_LEVEL) from the base level by 2x2 box
+    filtering (GL_GENERATE_MIPMAP), rounded to the format's bits."""
+    first = texture.params.base_level
+    image = texture.levels[first]
+    for level in range(first + 1, min(first + mip_levels(image.width, image.height) - 1,
+                                       texture.params.max_level) + 1):
         texels = image.texels.astype(np.float64)
         if texels.shape[0] > 1:
             texels = 0.5 * (texels[0:-1:2] + texels[1::2])
@@ -395,7 +398,7 @@ def generate_mipmaps(texture: TextureObject) -> None:
             texels = 0.5 * (texels[:, 0:-1:2] + texels[:, 1::2])
         image = TextureImage(max(image.width >> 1, 1), max(image.height >> 1, 1), image.internal_format,
                              image.base_format, quantize(texels, texel_bits(image.internal_format,
-                                                                            image.base_format)))
+                                                                           image.base_format)))
         texture.levels[level] = image
 
 
