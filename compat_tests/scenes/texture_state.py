@@ -1261,3 +1261,33 @@ def generated_mipmaps(gl: GLModule) -> Any:
 
 
 add_scene("texture_state-generated_mipmaps", generated_mipmaps)
+
+
+def color_index_images(gl: GLModule) -> Any:
+    """Color-index texture data goes through the index shift and offset and the I_TO_* maps."""
+    indices = np.array([0, 1, 2, 3], dtype=np.uint8)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_R, 4, [0.0, 1.0, 0.5, 0.25])
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_G, 4, [1.0, 0.0, 0.25, 0.5])
+    out: dict[str, Any] = {}
+    for internal in ("GL_RGBA", "GL_LUMINANCE"):
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, _e(gl, internal), 2, 2, 0, gl.GL_COLOR_INDEX,
+                        gl.GL_UNSIGNED_BYTE, indices)
+        out[internal] = {"errors": errors(gl), "image": read_back(gl, "GL_TEXTURE_2D", formats=("GL_RGBA",))}
+    gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 8, 1, 0, gl.GL_COLOR_INDEX, gl.GL_BITMAP,
+                    np.array([0xA5], dtype=np.uint8))
+    out["bitmap_offset"] = {"errors": errors(gl),
+                            "image": read_back(gl, "GL_TEXTURE_2D", formats=("GL_RGBA",))}
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE,
+                    indices)
+    out["stencil"] = errors(gl)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, 2, 2, 0, gl.GL_COLOR_INDEX,
+                    gl.GL_UNSIGNED_BYTE, indices)
+    out["into_depth"] = errors(gl)
+    out["read_as_index"] = [gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE,
+                                             outputType=None), errors(gl)]
+    return out
+
+
+add_scene("texture_state-color_index_images", color_index_images)

@@ -93,13 +93,13 @@ def _levels_for(target: int) -> int:
 
 
 def _check_pixel_format(call: str, format: int, type: int) -> None:
-    """Mesa's format and type check (shared with glDrawPixels and glReadPixels); the index formats
-    are not supported for textures."""
+    """Mesa's format and type check (shared with glDrawPixels and glReadPixels); stencil indices
+    are not texture data (GL_INVALID_OPERATION, as Mesa)."""
     error = transfer.format_type_error(format, type)
     if error != gl.GL_NO_ERROR:
         raise GLFailure(error, f"{call}: {format!r} with {type!r} is not a pixel format and type")
-    if format in transfer.INDEX_FORMATS:
-        raise invalid_enum(f"{call}: color and stencil index data are not supported for textures")
+    if format == gl.GL_STENCIL_INDEX:
+        raise invalid_operation(f"{call}: stencil indices are not texture data")
 
 
 def _check_formats_agree(call: str, target: int, base_format: int, format: int) -> None:
@@ -173,7 +173,7 @@ def _recorder(call: str, sizes_at: tuple[int, ...], format_at: int) -> Any:
         sizes = [convert.integer(call, args[i]) for i in sizes_at]
         width, height, depth = (*sizes, 1, 1)[:3]
         if (data is None or min(sizes) <= 0 or transfer.format_type_error(format, type) != gl.GL_NO_ERROR
-                or format in transfer.INDEX_FORMATS):
+                or format == gl.GL_STENCIL_INDEX):
             return args
         groups = transfer.unpack_groups(call, data, width, height * depth, _client_format(format), type,
                                         current_context().pixel_store)
@@ -187,12 +187,20 @@ def _unpack(ctx: Context, call: str, pixels: Any, sizes: tuple[int, ...], format
     """Client data as RGBA, (depth, height, width, 4) for 3D images, else (height, width, 4)."""
     width, height, depth = (*sizes, 1, 1)[:3]
     client_format = _client_format(format)
-    if isinstance(pixels, CompiledImage):
+    if format == gl.GL_COLOR_INDEX and pixels is not None:
+        # Indices: shifted, offset and looked up in the I_TO_R .. I_TO_A maps (GL 2.1 section 3.6.5).
+        groups = pixels.groups if isinstance(pixels, CompiledImage) else transfer.unpack_groups(
+            call, pixels, width, height * depth, format, type, ctx.pixel_store)
+        rgba = transfer.index_to_rgba(groups[..., 0].astype(np.int64), ctx.pixel_transfer, ctx.pixel_maps)
+    elif isinstance(pixels, CompiledImage):
         unit = transfer.groups_to_unit(pixels.groups, type)
         rgba = np.clip(transfer.to_rgba(transfer.FORMATS[client_format], unit), 0.0, 1.0)
+        rgba = _transferred(ctx, rgba, format == gl.GL_DEPTH_COMPONENT)
+    elif format == gl.GL_COLOR_INDEX:
+        rgba = np.zeros((height * depth, width, 4))
     else:
         rgba = transfer.unpack(call, pixels, width, height * depth, client_format, type, ctx.pixel_store)
-    rgba = _transferred(ctx, rgba, format == gl.GL_DEPTH_COMPONENT) if pixels is not None else rgba
+        rgba = _transferred(ctx, rgba, format == gl.GL_DEPTH_COMPONENT) if pixels is not None else rgba
     return rgba.reshape(depth, height, width, 4) if len(sizes) == 3 else rgba
 
 
@@ -561,8 +569,13 @@ def _get_tex_image(ctx: Context, target: int, level: Any, format: int, type: int
         data = np.zeros((0, len(transfer.FORMATS.get(format, "Z"))), dtype=transfer.element_type(type))
         dims: tuple[int, ...] = (0,)
     else:
-        depth_data = format == gl.GL_DEPTH_COMPONENT
-        data = _pack_depth(ctx, image, type) if depth_data else _pack(image, format, type)
+        if format in transfer.INDEX_FORMATS:  # Mesa reads red as the index, truncated
+            red = np.trunc(_read_back(image)[0][..., :1]) if type != gl.GL_BITMAP else 0.0
+            data = (np.zeros(image.texels.shape[:-1] + (1,)) + red).astype(transfer.element_type(type))
+        elif format == gl.GL_DEPTH_COMPONENT:
+            data = _pack_depth(ctx, image, type)
+        else:
+            data = _pack(image, format, type)
         # PyOpenGL asks for the width, the height unless 1D, the depth unless 2D (cube faces too).
         dims = {gl.GL_TEXTURE_1D: (image.width,), gl.GL_TEXTURE_2D: (image.width, image.height)
                 }.get(target, (image.width, image.height, image.depth))
