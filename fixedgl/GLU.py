@@ -18,6 +18,9 @@ from fixedgl.glu.constants import *  # noqa: F403
 from fixedgl.glu.matrix import (
     gluLookAt, gluOrtho2D, gluPerspective, gluPickMatrix, gluProject, gluUnProject, gluUnProject4,
 )
+from fixedgl.glu.mipmaps import (
+    gluBuild1DMipmapLevels, gluBuild1DMipmaps, gluBuild2DMipmapLevels, gluBuild2DMipmaps, gluScaleImage,
+)
 from fixedgl.glu.quadrics import (
     GLUQuadric, GLUquadric, gluCylinder, gluDeleteQuadric, gluDisk, gluNewQuadric, gluPartialDisk,
     gluQuadricCallback, gluQuadricDrawStyle, gluQuadricNormals, gluQuadricOrientation,

@@ -21,6 +21,7 @@ MODULES = (
     "compat_tests.scenes.arrays_state",
     "compat_tests.scenes.implementation",
     "compat_tests.scenes.pixels_state",
+    "compat_tests.scenes.glu_mipmaps",
 )
 
 
