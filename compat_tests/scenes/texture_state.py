@@ -1291,3 +1291,18 @@ def color_index_images(gl: GLModule) -> Any:
 
 
 add_scene("texture_state-color_index_images", color_index_images)
+
+
+def delete_bound_on_units(gl: GLModule) -> Any:
+    """glDeleteTextures unbinds the name on every unit that has it bound."""
+    for unit in (0, 2, 5):
+        gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 5)
+        gl.glBindTexture(gl.GL_TEXTURE_1D, 6)
+    gl.glActiveTexture(gl.GL_TEXTURE1)
+    gl.glDeleteTextures([5])
+    return {"errors": errors(gl), "units": all_units(gl),
+            "is_texture": [gl.glIsTexture(5), gl.glIsTexture(6)]}
+
+
+add_scene("texture_state-delete_bound_on_units", delete_bound_on_units)
