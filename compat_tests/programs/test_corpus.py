@@ -39,7 +39,6 @@ FRAME_XFAILS = {
     "lesson26": "the stencil test is not drawn yet",
     "fog": "fog is not drawn yet",
     "lesson16": "fog is not drawn yet",
-    "texgen": "1D textures (GL_TEXTURE_1D) are not drawn yet",
     "lesson22": "texture unit 1 (multitexture) is not drawn yet",
     "multitex": "texture unit 1 (multitexture) is not drawn yet",
     "texture3d": "3D textures (GL_TEXTURE_3D) are not drawn yet",
