@@ -82,7 +82,7 @@ def glu_mipmaps_2d_rgba_float_16x16(gl: GLModule) -> dict[str, Any]:
 
 @scene
 def glu_mipmaps_2d_luminance_ubyte_13x6(gl: GLModule) -> dict[str, Any]:
-    """3 * 2 rounds up (to 8), 13 down (to 8)."""
+    """3 * 2 and 13 (binary 1101) round up, to 8 and 16."""
     return _build_2d(gl, 13, 6, gl.GL_LUMINANCE8, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, np.uint8, 1, 3)
 
 
