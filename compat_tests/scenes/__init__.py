@@ -20,6 +20,7 @@ MODULES = (
     "compat_tests.scenes.texture_state",
     "compat_tests.scenes.arrays_state",
     "compat_tests.scenes.implementation",
+    "compat_tests.scenes.pixel_store",
     "compat_tests.scenes.pixels_state",
     "compat_tests.scenes.glu_mipmaps",
 )

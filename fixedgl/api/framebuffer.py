@@ -61,11 +61,13 @@ PIXEL_STORE = {
     gl.GL_PACK_ROW_LENGTH: "pack_row_length", gl.GL_UNPACK_ROW_LENGTH: "unpack_row_length",
     gl.GL_PACK_SKIP_ROWS: "pack_skip_rows", gl.GL_UNPACK_SKIP_ROWS: "unpack_skip_rows",
     gl.GL_PACK_SKIP_PIXELS: "pack_skip_pixels", gl.GL_UNPACK_SKIP_PIXELS: "unpack_skip_pixels",
+    gl.GL_PACK_IMAGE_HEIGHT: "pack_image_height", gl.GL_UNPACK_IMAGE_HEIGHT: "unpack_image_height",
+    gl.GL_PACK_SKIP_IMAGES: "pack_skip_images", gl.GL_UNPACK_SKIP_IMAGES: "unpack_skip_images",
 }
-# Accepted, with no effect on fixedgl's tightly typed data (or no 3D images).
-PIXEL_STORE_IGNORED = (gl.GL_PACK_SWAP_BYTES, gl.GL_UNPACK_SWAP_BYTES, gl.GL_PACK_LSB_FIRST,
-                       gl.GL_UNPACK_LSB_FIRST, gl.GL_PACK_IMAGE_HEIGHT, gl.GL_UNPACK_IMAGE_HEIGHT,
-                       gl.GL_PACK_SKIP_IMAGES, gl.GL_UNPACK_SKIP_IMAGES)
+PIXEL_STORE_FLAGS = {
+    gl.GL_PACK_SWAP_BYTES: "pack_swap_bytes", gl.GL_UNPACK_SWAP_BYTES: "unpack_swap_bytes",
+    gl.GL_PACK_LSB_FIRST: "pack_lsb_first", gl.GL_UNPACK_LSB_FIRST: "unpack_lsb_first",
+}
 
 
 def _unit(call: str, value: Any) -> float:
@@ -258,7 +260,8 @@ def glLineWidth(ctx: Context, width: float) -> None:
 
 def _pixel_store(ctx: Context, call: str, pname: int, param: Any) -> None:
     value = convert.integer(call, param)
-    if pname in PIXEL_STORE_IGNORED:
+    if pname in PIXEL_STORE_FLAGS:
+        ctx.pixel_store = replace(ctx.pixel_store, **{PIXEL_STORE_FLAGS[pname]: value != 0})
         return
     field = PIXEL_STORE.get(pname)
     if field is None:

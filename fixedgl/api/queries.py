@@ -143,14 +143,8 @@ QUERIES: dict[int, tuple[Reader, str]] = {
     gl.GL_LINE_WIDTH_GRANULARITY: (lambda c: SIZE_GRANULARITY, "rounded"),
     gl.GL_ALIASED_LINE_WIDTH_RANGE: (lambda c: LINE_WIDTH_RANGE, "rounded"),
     gl.GL_MAX_TEXTURE_SIZE: (lambda c: MAX_TEXTURE_SIZE, "exact"),
-    gl.GL_PACK_ALIGNMENT: (lambda c: c.pixel_store.pack_alignment, "exact"),
-    gl.GL_UNPACK_ALIGNMENT: (lambda c: c.pixel_store.unpack_alignment, "exact"),
-    gl.GL_PACK_ROW_LENGTH: (lambda c: c.pixel_store.pack_row_length, "exact"),
-    gl.GL_UNPACK_ROW_LENGTH: (lambda c: c.pixel_store.unpack_row_length, "exact"),
-    gl.GL_PACK_SKIP_ROWS: (lambda c: c.pixel_store.pack_skip_rows, "exact"),
-    gl.GL_UNPACK_SKIP_ROWS: (lambda c: c.pixel_store.unpack_skip_rows, "exact"),
-    gl.GL_PACK_SKIP_PIXELS: (lambda c: c.pixel_store.pack_skip_pixels, "exact"),
-    gl.GL_UNPACK_SKIP_PIXELS: (lambda c: c.pixel_store.unpack_skip_pixels, "exact"),
+    **{pname: ((lambda c, field=field: getattr(c.pixel_store, field)), "exact")
+       for pname, field in (framebuffer.PIXEL_STORE | framebuffer.PIXEL_STORE_FLAGS).items()},
     **{bits: ((lambda c: COLOR_BITS), "exact")
        for bits in (gl.GL_RED_BITS, gl.GL_GREEN_BITS, gl.GL_BLUE_BITS, gl.GL_ALPHA_BITS)},
     gl.GL_DEPTH_BITS: (lambda c: DEPTH_BITS, "exact"),

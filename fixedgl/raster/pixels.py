@@ -4,8 +4,8 @@ sections 3.6 and 4.3.
 
 Client data is read as C reads it through a pointer: a numpy array, bytes or a sequence is
 turned into the GL type's array (as PyOpenGL does) and its raw memory is walked with the unpack
-row length, skips and alignment. Values are in native byte order (PyOpenGL turns byte swapping
-off).
+row length, skips and alignment, in native byte order unless GL_(UN)PACK_SWAP_BYTES is set, and
+bitmaps most significant bit first unless GL_UNPACK_LSB_FIRST is.
 """
 
 from __future__ import annotations
@@ -163,7 +163,10 @@ def pack_into(call: str, data: np.ndarray, store: PixelStoreState, target: Any) 
     if raw.size <= index.max():
         raise ValueError(f"{call}: the array holds {raw.size} bytes, {index.max() + 1} needed with "
                          f"these pack modes")
-    raw[index.reshape(-1)] = np.ascontiguousarray(data).reshape(-1).view(np.uint8)
+    values = np.ascontiguousarray(data).reshape(-1).view(np.uint8)
+    if store.pack_swap_bytes and data.dtype.itemsize > 1:  # each element's bytes in reverse order
+        values = values.reshape(-1, data.dtype.itemsize)[:, ::-1].reshape(-1)
+    raw[index.reshape(-1)] = values
 
 
 def unpack_groups(call: str, pixels: Any, width: int, height: int, format: int, type: int,
@@ -186,7 +189,8 @@ def unpack_groups(call: str, pixels: Any, width: int, height: int, format: int, 
                              f"state; got {raw.size}")
         rows = raw[store.unpack_skip_rows * stride + np.arange(height)[:, None] * stride
                    + np.arange(-(-(first_bit + width) // 8))[None, :]]
-        bits = np.unpackbits(rows, axis=1)[:, first_bit:first_bit + width]
+        bits = np.unpackbits(rows, axis=1, bitorder="little" if store.unpack_lsb_first else "big")
+        bits = bits[:, first_bit:first_bit + width]
         return bits.astype(np.float64)[..., None]
     packed = type in PACKED_TYPES
     dtype = element_type(type)
@@ -197,7 +201,10 @@ def unpack_groups(call: str, pixels: Any, width: int, height: int, format: int, 
     if raw.size <= index.max():
         raise ValueError(f"{call}: {width}x{height} pixels need {index.max() + 1} bytes of data with "
                          f"this format, type and unpack state; got {raw.size}")
-    values = raw[index].view(dtype).reshape(height, width, per_group)
+    gathered = raw[index]
+    if store.unpack_swap_bytes and dtype.itemsize > 1:  # each element's bytes in reverse order
+        gathered = np.ascontiguousarray(gathered.reshape(height, -1, dtype.itemsize)[..., ::-1])
+    values = gathered.reshape(height, -1).view(dtype).reshape(height, width, per_group)
     if not packed:
         return values.astype(np.float64)
     word = values[..., 0].astype(np.uint64)

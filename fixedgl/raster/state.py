@@ -151,6 +151,15 @@ class PixelStoreState:
     unpack_skip_rows: int = 0
     pack_skip_pixels: int = 0
     unpack_skip_pixels: int = 0
+    pack_swap_bytes: bool = False
+    unpack_swap_bytes: bool = False
+    pack_lsb_first: bool = False
+    unpack_lsb_first: bool = False
+    # 3D images (GL 1.2): kept and queried; 3D uploads read consecutive images.
+    pack_image_height: int = 0
+    unpack_image_height: int = 0
+    pack_skip_images: int = 0
+    unpack_skip_images: int = 0
 
 
 @dataclass(frozen=True)
