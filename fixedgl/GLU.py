@@ -8,10 +8,12 @@ SGI's libGLU (as Mesa ships it) reimplemented on top of ``fixedgl.GL``:
 * quadrics: gluNewQuadric, gluDeleteQuadric, gluQuadricNormals, gluQuadricOrientation,
   gluQuadricDrawStyle, gluQuadricTexture, gluQuadricCallback (GLU_ERROR), gluSphere,
   gluCylinder, gluDisk, gluPartialDisk, making the same GL calls as libGLU with the same values;
+* mipmaps: gluScaleImage, gluBuild{1D,2D,3D}Mipmaps, gluBuild{1D,2D,3D}MipmapLevels, with
+  libGLU's scaling and box filters (``fixedgl/glu/mipmaps.py``);
 * gluErrorString, gluGetString, gluCheckExtension;
 * every GLU constant with PyOpenGL's values.
 
-Not implemented: NURBS, the tessellator, mipmap building and image scaling.
+Not implemented: NURBS, the tessellator.
 """
 
 from fixedgl.glu.constants import *  # noqa: F403
@@ -19,7 +21,8 @@ from fixedgl.glu.matrix import (
     gluLookAt, gluOrtho2D, gluPerspective, gluPickMatrix, gluProject, gluUnProject, gluUnProject4,
 )
 from fixedgl.glu.mipmaps import (
-    gluBuild1DMipmapLevels, gluBuild1DMipmaps, gluBuild2DMipmapLevels, gluBuild2DMipmaps, gluScaleImage,
+    gluBuild1DMipmapLevels, gluBuild1DMipmaps, gluBuild2DMipmapLevels, gluBuild2DMipmaps,
+    gluBuild3DMipmapLevels, gluBuild3DMipmaps, gluScaleImage,
 )
 from fixedgl.glu.quadrics import (
     GLUQuadric, GLUquadric, gluCylinder, gluDeleteQuadric, gluDisk, gluNewQuadric, gluPartialDisk,

@@ -151,3 +151,29 @@ def test_data_as_bytes_and_sequences() -> None:
         assert GLU.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_LUMINANCE8, 2, 2, gl.GL_LUMINANCE,
                                      gl.GL_UNSIGNED_BYTE, data) == 0
         assert level(gl.GL_TEXTURE_2D, 1, gl.GL_LUMINANCE).tolist() == [3]   # (10 + 2) / 4
+
+
+def test_3d_levels_truncate_eight_texel_averages() -> None:
+    # halveImage3D sums the eight texels in double precision, divides by 8 and converts to a byte
+    # by truncation (no rounding term, unlike the 2D filter): R 7 / 8 -> 0, G 15 / 8 -> 1,
+    # B 8 * 255 / 8 = 255, A (0 + 1 + ... + 7) / 8 = 3.5 -> 3.
+    texels = np.zeros((2, 2, 2, 4), dtype=np.uint8)
+    texels[1, 1, 1, 0] = 7
+    texels[..., 1] = [[[1, 2], [1, 2]], [[2, 2], [2, 3]]]
+    texels[..., 2] = 255
+    texels[..., 3] = np.arange(8).reshape(2, 2, 2)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    assert GLU.gluBuild3DMipmaps(gl.GL_TEXTURE_3D, gl.GL_RGBA8, 2, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                 texels) == 0
+    assert int(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_3D, 1, gl.GL_TEXTURE_DEPTH)) == 1
+    assert level(gl.GL_TEXTURE_3D, 1).tolist() == [0, 1, 255, 3]
+
+
+def test_3d_return_codes() -> None:
+    data = np.zeros(64, dtype=np.uint8)
+    assert GLU.gluBuild3DMipmaps(gl.GL_TEXTURE_3D, gl.GL_RGBA8, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                 data) == GLU.GLU_INVALID_VALUE
+    assert GLU.gluBuild3DMipmaps(gl.GL_TEXTURE_3D, gl.GL_RGBA8, 2, 2, 2, gl.GL_RGBA, 0x1234,
+                                 data) == GLU.GLU_INVALID_ENUM
+    assert GLU.gluBuild3DMipmapLevels(gl.GL_TEXTURE_3D, gl.GL_RGBA8, 2, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                      0, 0, 2, data) == GLU.GLU_INVALID_VALUE

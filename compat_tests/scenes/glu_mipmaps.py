@@ -196,3 +196,48 @@ def glu_scale_image(gl: GLModule) -> dict[str, Any]:
         code = glu.gluScaleImage(format, w_in, h_in, type_in, data, w_out, h_out, type_out, out)
         results.append({"code": int(code), "out": out.tolist()})
     return {"results": results, "error": gl.glGetError()}
+
+
+def _build_3d(gl: GLModule, sizes: tuple[int, int, int], format: int, type: int, dtype: Any, components: int,
+              seed: int) -> dict[str, Any]:
+    glu = _glu(gl)
+    width, height, depth = sizes
+    data = _image((depth, height, width, components), dtype, seed)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glBindTexture(gl.GL_TEXTURE_3D, 1)
+    code = glu.gluBuild3DMipmaps(gl.GL_TEXTURE_3D, gl.GL_RGBA8, width, height, depth, format, type, data)
+    error = gl.glGetError()
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+    levels = []
+    for level in range(12):
+        size = [int(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_3D, level, p))
+                for p in (gl.GL_TEXTURE_WIDTH, gl.GL_TEXTURE_HEIGHT, gl.GL_TEXTURE_DEPTH)]
+        if size[0] == 0:
+            break
+        levels.append([size, _flat(gl.glGetTexImage(gl.GL_TEXTURE_3D, level, format, gl.GL_UNSIGNED_BYTE),
+                                   np.uint8)])
+    return {"code": int(code), "error": error, "levels": levels}
+
+
+@scene
+def glu_mipmaps_3d_power_of_two(gl: GLModule) -> dict[str, Any]:
+    """8x2x4 RGBA bytes: eight-texel averages, then one-high slices, then pairs in depth."""
+    return _build_3d(gl, (8, 2, 4), gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.uint8, 4, 8)
+
+
+@scene
+def glu_mipmaps_3d_scaled(gl: GLModule) -> dict[str, Any]:
+    """5x3x6 luminance bytes scaled to 4x4x8 first."""
+    return _build_3d(gl, (5, 3, 6), gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, np.uint8, 1, 9)
+
+
+@scene
+def glu_mipmaps_3d_scaled_rgb_ushort(gl: GLModule) -> dict[str, Any]:
+    """11x7x3 RGB shorts scaled to 8x8x4 (one size shrinks, two grow)."""
+    return _build_3d(gl, (11, 7, 3), gl.GL_RGB, gl.GL_UNSIGNED_SHORT, np.uint16, 3, 10)
+
+
+@scene
+def glu_mipmaps_3d_scaled_float(gl: GLModule) -> dict[str, Any]:
+    """3x9x5 luminance-alpha floats scaled to 4x8x4."""
+    return _build_3d(gl, (3, 9, 5), gl.GL_LUMINANCE_ALPHA, gl.GL_FLOAT, np.float32, 2, 11)

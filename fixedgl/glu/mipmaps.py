@@ -15,11 +15,15 @@
   format and type, uploaded with alignment 1 and no skips; the unpack modes are restored.
 * :func:`gluBuild1DMipmaps` works as libGLU's 1D builder does: 16-bit components throughout
   (``fill_image`` and ``scale_internal``), each level uploaded as GL_UNSIGNED_SHORT.
-* :func:`gluBuild3DMipmaps`: the 3D builder, with the same 16-bit conversion and
-  ``scale_internal`` on each slice, halving in depth by pairs (an approximation of libGLU's
-  ``gluScaleImage3D``; see the module's tests for what is compared).
-* The ``*MipmapLevels`` variants build levels ``base..max`` of an image whose sizes are taken as
-  they are (libGLU: powers of two are expected; the number of levels is log2 of the larger size).
+* :func:`gluBuild3DMipmaps` halves with ``halveImage3D`` (eight texels summed in double precision,
+  divided by 8, integers truncated; one-wide or one-high blocks and single slices as libGLU
+  does them). A size that is not a power of two is scaled with the 16-bit ``scale_internal``
+  applied per axis (x and y on each slice, then z): libGLU's own ``gluScaleImage3D`` was not
+  transcribed; the scenes in ``compat_tests/scenes/glu_mipmaps.py`` check the result against it.
+* The ``*MipmapLevels`` variants build levels ``base..max_level`` of an image whose sizes are taken
+  as they are (the number of levels is log2 of the largest size, so a size that is not a power of
+  two is accepted only with a power-of-two other size; its odd halvings drop the last column
+  and row, where libGLU reads misaligned memory).
 
 Return codes are libGLU's: 0, GLU_INVALID_ENUM (an unknown format or type, GL_STENCIL_INDEX),
 GLU_INVALID_OPERATION (a packed type with a format of another size), GLU_INVALID_VALUE (a size
@@ -543,3 +547,88 @@ def gluBuild2DMipmapLevels(target: int, internalFormat: int, width: int, height:
     return _build_2d(call, target, internalFormat, width, height, width, height, format, type, level, base,
                      max_level, data)
 
+
+
+# --- 3D ------------------------------------------------------------------------------------------
+
+def halve_3d(image: np.ndarray) -> np.ndarray:
+    """One 3D mipmap step on a (d, h, w, c) image: libGLU's ``halveImage3D`` (eight texels summed
+    in double precision, divided by 8 and converted as C converts: integers truncated) and its
+    ``halveImageSlice`` for a one-wide or one-high block (four texels, two if both are 1). A
+    single slice halves as a 2D image."""
+    depth, height, width = image.shape[:3]
+    if depth == 1:
+        return halve(image[0])[None]
+    steps = [(axis, 2) if size > 1 else (axis, 1) for axis, size in enumerate((depth, height, width))]
+    view = image.astype(np.float64)
+    shape = [max(size // 2, 1) for size in (depth, height, width)]
+    total = np.zeros((*shape, image.shape[3]))
+    count = 0
+    for dz in range(steps[0][1]):
+        for dy in range(steps[1][1]):
+            for dx in range(steps[2][1]):
+                total = total + view[dz:dz + 2 * shape[0]:steps[0][1], dy:dy + 2 * shape[1]:steps[1][1],
+                                     dx:dx + 2 * shape[2]:steps[2][1]][:shape[0], :shape[1], :shape[2]]
+                count += 1
+    return _truncate_to(total / count, image.dtype)
+
+
+def _build_3d(call: str, target: int, internal: int, sizes: tuple[int, int, int],
+              fitted: tuple[int, int, int], format: int, type: int, user_level: int, base_level: int,
+              max_level: int, data: Any) -> int:
+    gl_module = gl_target()
+    width, height, depth = sizes
+    levels = max(compute_log(size) for size in fitted) + user_level
+    image = _read_image(call, data, width, height * depth, format, type, _pixel_store(gl_module))
+    image = image.reshape(depth, height, width, -1)
+    if sizes != fitted:
+        index = format in transfer.INDEX_FORMATS
+        wide = _to_ushort(image, index)
+        planes = np.stack([scale_ushort(wide[z], fitted[0], fitted[1]) for z in range(depth)])
+        scaled = np.stack([scale_ushort(np.ascontiguousarray(planes[:, y]), fitted[0], fitted[2])
+                           for y in range(fitted[1])], axis=1)
+        image = _from_ushort(scaled, SUPPORTED_TYPES[type], index)
+    with _TightUnpack(gl_module, (gl.GL_UNPACK_IMAGE_HEIGHT, gl.GL_UNPACK_SKIP_IMAGES)):
+        for level in range(user_level, levels + 1):
+            if level > user_level:
+                image = halve_3d(image)
+            if base_level <= level <= max_level:
+                depth, height, width = image.shape[:3]
+                gl_module.glTexImage3D(target, level, internal, width, height, depth, 0, format, type,
+                                       np.ascontiguousarray(image))
+    return 0
+
+
+def gluBuild3DMipmaps(target: int, internalFormat: int, width: int, height: int, depth: int, format: int,
+                      type: int, data: Any) -> int:
+    """Scale a 3D image to powers of two and upload it and all its halvings (libGLU's return code)."""
+    call = "gluBuild3DMipmaps"
+    target, internalFormat, width, height, depth, format, type = _int(
+        call, target, internalFormat, width, height, depth, format, type)
+    code = _format_type_code(format, type, mipmap=True)
+    if code:
+        return code
+    if min(width, height, depth) < 1:
+        return glu.GLU_INVALID_VALUE
+    limit = int(gl_target().glGetIntegerv(gl.GL_MAX_3D_TEXTURE_SIZE))
+    fitted = tuple(min(nearest_power(size), limit) for size in (width, height, depth))
+    levels = max(compute_log(size) for size in fitted)
+    return _build_3d(call, target, internalFormat, (width, height, depth), fitted, format, type, 0, 0, levels,
+                     data)
+
+
+def gluBuild3DMipmapLevels(target: int, internalFormat: int, width: int, height: int, depth: int, format: int,
+                           type: int, level: int, base: int, max_level: int, data: Any) -> int:
+    """Upload levels ``base..max_level`` of a 3D image (its sizes as given) taken as level ``level``."""
+    call = "gluBuild3DMipmapLevels"
+    target, internalFormat, width, height, depth, format, type, level, base, max_level = _int(
+        call, target, internalFormat, width, height, depth, format, type, level, base, max_level)
+    code = _format_type_code(format, type, mipmap=True)
+    if code:
+        return code
+    if min(width, height, depth) < 1:
+        return glu.GLU_INVALID_VALUE
+    sizes = (width, height, depth)
+    if not _legal_levels(level, base, max_level, max(compute_log(size) for size in sizes) + level):
+        return glu.GLU_INVALID_VALUE
+    return _build_3d(call, target, internalFormat, sizes, sizes, format, type, level, base, max_level, data)
