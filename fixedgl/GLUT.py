@@ -16,12 +16,25 @@ freeglut 3.4 reimplemented on top of fixedgl (see :mod:`fixedgl.glut`):
 """
 
 from fixedgl.glut import GLUTError as GLUTError
+from fixedgl.glut.callbacks import *  # noqa: F403
+from fixedgl.glut.colormap import *  # noqa: F403
 from fixedgl.glut.constants import *  # noqa: F403
+from fixedgl.glut.extensions import *  # noqa: F403
 from fixedgl.glut.fonts import *  # noqa: F403
+from fixedgl.glut.game_mode import *  # noqa: F403
+from fixedgl.glut.init import *  # noqa: F403
+from fixedgl.glut.input_settings import *  # noqa: F403
 from fixedgl.glut.loop import *  # noqa: F403
+from fixedgl.glut.menus import *  # noqa: F403
+from fixedgl.glut.options import *  # noqa: F403
+from fixedgl.glut.overlays import *  # noqa: F403
+from fixedgl.glut.queries import *  # noqa: F403
+from fixedgl.glut.redisplay import *  # noqa: F403
 from fixedgl.glut.shapes import *  # noqa: F403
 from fixedgl.glut.teapot import *  # noqa: F403
-from fixedgl.glut.window import *  # noqa: F403
+from fixedgl.glut.vertex_attributes import *  # noqa: F403
+from fixedgl.glut.window_operations import *  # noqa: F403
+from fixedgl.glut.windows import *  # noqa: F403
 from fixedgl.pyopengl.glut_names import *  # noqa: F403  (PyOpenGL's ctypes types and GL type enums)
 
 HAVE_FREEGLUT = True           # PyOpenGL's flags: the freeglut extensions are there,

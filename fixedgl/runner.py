@@ -16,7 +16,7 @@ from pathlib import Path
 
 from fixedgl import frames, pyopengl_hook
 from fixedgl.context import Context
-from fixedgl.glut.window import finishes_frame
+from fixedgl.glut.session import finishes_frame
 from fixedgl.pyopengl.error import NullFunctionError
 
 

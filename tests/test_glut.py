@@ -21,9 +21,9 @@ import fixedgl
 import fixedgl.GL as gl
 import fixedgl.GLUT as glut
 from fixedgl import frames
-from fixedgl.glut import GLUTError, drawing_to, loop, teapot
-from fixedgl.glut import window as win
+from fixedgl.glut import GLUTError, drawing_to, events, loop, teapot
 from fixedgl.glut.recording import ArrayRecorder
+from fixedgl.glut.session import STATE
 from fixedgl.glut.xvfb import virtual_display
 
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
@@ -292,7 +292,7 @@ def test_flushes_count_as_frames_only_in_single_buffered_windows():
 
 def test_input_events_reach_the_callbacks_with_modifiers():
     _, window = session()
-    record = win.STATE.windows[window]
+    record = STATE.windows[window]
     log = []
     glut.glutDisplayFunc(lambda: None)
     glut.glutKeyboardFunc(lambda key, x, y: log.append(("key", key, x, y, glut.glutGetModifiers())))
@@ -301,16 +301,16 @@ def test_input_events_reach_the_callbacks_with_modifiers():
     glut.glutMouseFunc(lambda button, state, x, y: log.append(("mouse", button, state, x, y)))
     glut.glutMotionFunc(lambda x, y: log.append(("motion", x, y)))
     glut.glutPassiveMotionFunc(lambda x, y: log.append(("passive", x, y)))
-    win.post_event(record, "keyboard", b"a", 3, 4, modifiers=glut.GLUT_ACTIVE_SHIFT)
-    win.post_event(record, "keyboard_up", b"a", 3, 4)
-    win.post_event(record, "special", glut.GLUT_KEY_LEFT, 5, 6)
-    win.post_event(record, "mouse", glut.GLUT_LEFT_BUTTON, glut.GLUT_DOWN, 7, 8)
-    win.post_event(record, "motion", 9, 10)
-    win.post_event(record, "passive_motion", 11, 12)
+    events.post_event(record, "keyboard", b"a", 3, 4, modifiers=glut.GLUT_ACTIVE_SHIFT)
+    events.post_event(record, "keyboard_up", b"a", 3, 4)
+    events.post_event(record, "special", glut.GLUT_KEY_LEFT, 5, 6)
+    events.post_event(record, "mouse", glut.GLUT_LEFT_BUTTON, glut.GLUT_DOWN, 7, 8)
+    events.post_event(record, "motion", 9, 10)
+    events.post_event(record, "passive_motion", 11, 12)
     glut.glutCreateMenu(lambda value: None)
     glut.glutAddMenuEntry("entry", 1)
     glut.glutAttachMenu(glut.GLUT_RIGHT_BUTTON)
-    win.post_event(record, "mouse", glut.GLUT_RIGHT_BUTTON, glut.GLUT_DOWN, 1, 1)   # opens the menu
+    events.post_event(record, "mouse", glut.GLUT_RIGHT_BUTTON, glut.GLUT_DOWN, 1, 1)   # opens the menu
     glut.glutMainLoopEvent()
     assert log == [("key", b"a", 3, 4, glut.GLUT_ACTIVE_SHIFT), ("key up", b"a", 3, 4),
                    ("special", glut.GLUT_KEY_LEFT, 5, 6), ("mouse", 0, 0, 7, 8), ("motion", 9, 10),
@@ -510,7 +510,7 @@ WINDOW_PROGRAM = textwrap.dedent("""
     import fixedgl.GLUT as glut
     import glfw
     from fixedgl.glut import loop
-    from fixedgl.glut import window as win
+    from fixedgl.glut import session
     from fixedgl.glut.glfw_driver import GlfwDriver
 
     driver = loop.use_driver(GlfwDriver(capture=True))
@@ -563,7 +563,7 @@ WINDOW_PROGRAM = textwrap.dedent("""
         x11.XFlush(dpy)
 
     pump(0.5)
-    wx, wy = glfw.get_window_pos(win.STATE.windows[window].native)
+    wx, wy = glfw.get_window_pos(session.STATE.windows[window].native)
     xtest.XTestFakeMotionEvent(dpy, -1, wx + 10, wy + 12, 0); x11.XFlush(dpy); pump(0.2)
     key(0x61, True); key(0x61, False); pump(0.2)                      # 'a'
     key(0xFFE1, True); key(0x62, True); key(0x62, False); key(0xFFE1, False); pump(0.2)   # shift+b

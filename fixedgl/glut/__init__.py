@@ -5,7 +5,18 @@
   with freeglut's float32 arithmetic and drawn with the same vertex arrays and draw calls.
 * :mod:`fixedgl.glut.teapot`: the teapot, teacup and teaspoon (Newell's Bezier patches,
   ``fg_teapot.c``), data in :mod:`fixedgl.glut.teapot_data`.
-* :mod:`fixedgl.glut.window`: glutInit, windows, callbacks, glutGet/glutSetOption, menus.
+* :mod:`fixedgl.glut.session`: the session record (freeglut's ``fgState``), the window, menu and
+  timer records, and the current-window helpers the GLUT functions share; the functions by concern:
+  :mod:`~fixedgl.glut.init` (glutInit, glutInit*), :mod:`~fixedgl.glut.windows` (create, destroy,
+  current window, window data), :mod:`~fixedgl.glut.window_operations` (titles, size, position,
+  full screen, show/hide, cursor), :mod:`~fixedgl.glut.redisplay` (glutPostRedisplay,
+  glutSwapBuffers), :mod:`~fixedgl.glut.callbacks` (glut*Func, timers), :mod:`~fixedgl.glut.menus`,
+  :mod:`~fixedgl.glut.options` (glutSetOption), :mod:`~fixedgl.glut.queries` (glutGet,
+  glutDeviceGet, glutLayerGet), :mod:`~fixedgl.glut.input_settings` (key repeat, modifiers,
+  pointer), :mod:`~fixedgl.glut.overlays`, :mod:`~fixedgl.glut.colormap`,
+  :mod:`~fixedgl.glut.extensions`, :mod:`~fixedgl.glut.game_mode`,
+  :mod:`~fixedgl.glut.vertex_attributes`; :mod:`~fixedgl.glut.framebuffer` (a window's context and
+  its resizing) and :mod:`~fixedgl.glut.events` (events into callbacks, each window's pending work).
 * :mod:`fixedgl.glut.loop`: glutMainLoop and its *drivers*: :class:`~fixedgl.glut.loop.HeadlessDriver`
   (the default; no display needed) and the glfw window of :mod:`fixedgl.glut.glfw_driver`.
 * :mod:`fixedgl.glut.fonts`: the font handles and the text functions (accepted, not drawn).

@@ -24,8 +24,7 @@ from typing import Any
 import numpy as np
 
 from fixedgl import constants as gl
-from fixedgl.glut import target
-from fixedgl.glut import window as win
+from fixedgl.glut import session, target
 
 
 @dataclass(frozen=True)
@@ -162,7 +161,7 @@ def _draw_bitmap(gl_: Any, font: BitmapFont, code: int) -> float:
 
 def glutBitmapCharacter(font: Any, character: Any) -> None:
     """Draw one character at the raster position and advance it."""
-    win.require_init("glutBitmapCharacter")
+    session.require_init("glutBitmapCharacter")
     found, code = bitmap_font(font), _code(character)
     if found is None or not 1 <= code < 256:
         return
@@ -170,7 +169,7 @@ def glutBitmapCharacter(font: Any, character: Any) -> None:
 
 
 def glutBitmapString(font: Any, string: Any) -> None:
-    win.require_init("glutBitmapString")
+    session.require_init("glutBitmapString")
     found = bitmap_font(font)
     if found is None:
         return
@@ -188,7 +187,7 @@ def glutBitmapString(font: Any, string: Any) -> None:
 
 
 def glutBitmapWidth(font: Any, character: Any) -> int:
-    win.require_init("glutBitmapWidth")
+    session.require_init("glutBitmapWidth")
     found, code = bitmap_font(font), _code(character)
     if found is None or not 0 < code < 256:
         return 0
@@ -196,7 +195,7 @@ def glutBitmapWidth(font: Any, character: Any) -> int:
 
 
 def glutBitmapLength(font: Any, string: Any) -> int:
-    win.require_init("glutBitmapLength")
+    session.require_init("glutBitmapLength")
     found = bitmap_font(font)
     if found is None:
         return 0
@@ -212,7 +211,7 @@ def glutBitmapLength(font: Any, string: Any) -> int:
 
 
 def glutBitmapHeight(font: Any) -> int:
-    win.require_init("glutBitmapHeight")
+    session.require_init("glutBitmapHeight")
     found = bitmap_font(font)
     return found.height if found is not None else 0
 
@@ -220,7 +219,7 @@ def glutBitmapHeight(font: Any) -> int:
 # --- stroke fonts -----------------------------------------------------------------------------------
 
 def _draw_strokes(gl_: Any, strips: tuple[np.ndarray, ...]) -> None:
-    dots = win.STATE.stroke_join_dots
+    dots = session.STATE.stroke_join_dots
     for strip in strips:
         for mode in (gl.GL_LINE_STRIP, gl.GL_POINTS) if dots else (gl.GL_LINE_STRIP,):
             gl_.glBegin(mode)
@@ -231,7 +230,7 @@ def _draw_strokes(gl_: Any, strips: tuple[np.ndarray, ...]) -> None:
 
 def glutStrokeCharacter(font: Any, character: Any) -> None:
     """Draw one character with line strips at the origin, then glTranslatef by its advance."""
-    win.require_init("glutStrokeCharacter")
+    session.require_init("glutStrokeCharacter")
     found, code = stroke_font(font), _code(character)
     if found is None or not 0 <= code < len(found.characters):
         return
@@ -245,7 +244,7 @@ def glutStrokeCharacter(font: Any, character: Any) -> None:
 
 
 def glutStrokeString(font: Any, string: Any) -> None:
-    win.require_init("glutStrokeString")
+    session.require_init("glutStrokeString")
     found = stroke_font(font)
     if found is None:
         return
@@ -269,7 +268,7 @@ def glutStrokeString(font: Any, string: Any) -> None:
 
 
 def glutStrokeWidthf(font: Any, character: Any) -> float:
-    win.require_init("glutStrokeWidthf")
+    session.require_init("glutStrokeWidthf")
     found, code = stroke_font(font), _code(character)
     entry = found.characters[code] if found is not None and 0 <= code < len(found.characters) else None
     return entry[0] if entry is not None else 0.0
@@ -280,7 +279,7 @@ def glutStrokeWidth(font: Any, character: Any) -> int:
 
 
 def glutStrokeLengthf(font: Any, string: Any) -> float:
-    win.require_init("glutStrokeLengthf")
+    session.require_init("glutStrokeLengthf")
     found = stroke_font(font)
     if found is None:
         return 0.0
@@ -302,7 +301,7 @@ def glutStrokeLength(font: Any, string: Any) -> int:
 
 
 def glutStrokeHeight(font: Any) -> float:
-    win.require_init("glutStrokeHeight")
+    session.require_init("glutStrokeHeight")
     found = stroke_font(font)
     return found.height if found is not None else 0.0
 

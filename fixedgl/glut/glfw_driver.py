@@ -31,9 +31,8 @@ from typing import Any
 
 import numpy as np
 
-from fixedgl.glut import GLUTError, glcore
+from fixedgl.glut import GLUTError, events, glcore, session
 from fixedgl.glut import constants as glut
-from fixedgl.glut import window as win
 from fixedgl.glut.loop import Driver, Frame, FrameCallback
 
 VERTEX_SHADER = """#version 330 core
@@ -213,7 +212,7 @@ class GlfwDriver(Driver):
         return super().screen_size_mm()
 
     # --- windows ---------------------------------------------------------------------------------
-    def window_created(self, window: win.Window) -> None:
+    def window_created(self, window: session.Window) -> None:
         glfw = self.glfw
         glfw.default_window_hints()
         glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
@@ -225,7 +224,7 @@ class GlfwDriver(Driver):
         if not handle:
             raise GLUTError("glfw could not create an OpenGL 3.3 core window")
         window.native = handle
-        if window.parent is None and win.STATE.init_position_used:
+        if window.parent is None and session.STATE.init_position_used:
             glfw.set_window_pos(handle, window.x, window.y)
         glfw.make_context_current(handle)
         glfw.swap_interval(0)
@@ -233,17 +232,17 @@ class GlfwDriver(Driver):
         self._buttons[window.id] = set()
         self._chars[window.id] = {}
         self._install_callbacks(window)
-        win.post_event(window, "reshape", window.width, window.height)
-        win.post_event(window, "status", glut.GLUT_FULLY_RETAINED)
-        win.post_event(window, "expose")
+        events.post_event(window, "reshape", window.width, window.height)
+        events.post_event(window, "status", glut.GLUT_FULLY_RETAINED)
+        events.post_event(window, "expose")
 
-    def window_destroyed(self, window: win.Window) -> None:
+    def window_destroyed(self, window: session.Window) -> None:
         self._presenters.pop(window.id, None)
         if window.native is not None:
             self.glfw.destroy_window(window.native)
             window.native = None
 
-    def window_changed(self, window: win.Window, what: str) -> None:
+    def window_changed(self, window: session.Window, what: str) -> None:
         if window.native is None:
             return
         glfw = self.glfw
@@ -262,15 +261,15 @@ class GlfwDriver(Driver):
                 self._cursors[shape] = glfw.create_standard_cursor(getattr(glfw, shape))
             glfw.set_cursor(window.native, self._cursors[shape])
 
-    def warp_pointer(self, window: win.Window, x: int, y: int) -> None:
+    def warp_pointer(self, window: session.Window, x: int, y: int) -> None:
         if window.native is not None:
             self.glfw.set_cursor_pos(window.native, x, y)
 
-    def apply_geometry(self, window: win.Window, work: set[str]) -> None:
+    def apply_geometry(self, window: session.Window, work: set[str]) -> None:
         glfw, handle = self.glfw, window.native
         if handle is None:
             return
-        if win.FULL_SCREEN_WORK in work:
+        if session.FULL_SCREEN_WORK in work:
             if window.fullscreen:
                 monitor = glfw.get_primary_monitor()
                 mode = glfw.get_video_mode(monitor)
@@ -278,14 +277,14 @@ class GlfwDriver(Driver):
                                         mode.refresh_rate)
             else:
                 glfw.set_window_monitor(handle, None, window.x, window.y, window.width, window.height, 0)
-        if win.SIZE_WORK in work and window.requested_size is not None:
+        if session.SIZE_WORK in work and window.requested_size is not None:
             glfw.set_window_size(handle, *(max(v, 1) for v in window.requested_size))
             window.requested_size = None
-        if win.POSITION_WORK in work and window.requested_position is not None:
+        if session.POSITION_WORK in work and window.requested_position is not None:
             glfw.set_window_pos(handle, *window.requested_position)
             window.requested_position = None
 
-    def apply_visibility(self, window: win.Window) -> None:
+    def apply_visibility(self, window: session.Window) -> None:
         glfw, handle = self.glfw, window.native
         if handle is None:
             return
@@ -293,24 +292,24 @@ class GlfwDriver(Driver):
             if glfw.get_window_attrib(handle, glfw.ICONIFIED):
                 glfw.restore_window(handle)
             glfw.show_window(handle)
-            win.post_event(window, "status", glut.GLUT_FULLY_RETAINED)
-            win.post_event(window, "expose")
+            events.post_event(window, "status", glut.GLUT_FULLY_RETAINED)
+            events.post_event(window, "expose")
         elif window.iconified:
             glfw.iconify_window(handle)
-            win.post_event(window, "status", glut.GLUT_HIDDEN)
+            events.post_event(window, "status", glut.GLUT_HIDDEN)
         else:
             glfw.hide_window(handle)
-            win.post_event(window, "status", glut.GLUT_HIDDEN)
+            events.post_event(window, "status", glut.GLUT_HIDDEN)
 
     # --- events ----------------------------------------------------------------------------------
     def poll(self) -> None:
         self.glfw.poll_events()
-        for window in list(win.STATE.windows.values()):
+        for window in list(session.STATE.windows.values()):
             if window.native is not None:
                 size = self.glfw.get_window_size(window.native)
                 if size[0] > 0 and size[1] > 0 and tuple(size) != (window.width, window.height) and not any(
                         e.kind == "reshape" for e in window.events):
-                    win.post_event(window, "reshape", *size)
+                    events.post_event(window, "reshape", *size)
 
     def wait(self, timeout_ms: float | None) -> bool:
         if timeout_ms is None:
@@ -319,7 +318,7 @@ class GlfwDriver(Driver):
             self.glfw.wait_events_timeout(max(timeout_ms, 0.0) / 1000.0)
         return True
 
-    def _install_callbacks(self, window: win.Window) -> None:
+    def _install_callbacks(self, window: session.Window) -> None:
         glfw, handle = self.glfw, window.native
 
         def position() -> tuple[int, int]:
@@ -328,14 +327,14 @@ class GlfwDriver(Driver):
 
         def on_key(_h: Any, key: int, _scancode: int, action: int, mods: int) -> None:
             repeat = action == glfw.REPEAT
-            if repeat and (window.ignore_key_repeat or win.STATE.key_repeat == glut.GLUT_KEY_REPEAT_OFF):
+            if repeat and (window.ignore_key_repeat or session.STATE.key_repeat == glut.GLUT_KEY_REPEAT_OFF):
                 self._last_key[window.id] = -1     # and no character for this repeat either
                 return
             down = action in (glfw.PRESS, glfw.REPEAT)
             x, y = position()
             chars = self._chars[window.id]
             if key in self._special:
-                win.post_event(window, "special" if down else "special_up", self._special[key], x, y,
+                events.post_event(window, "special" if down else "special_up", self._special[key], x, y,
                                modifiers=mods)
                 return
             control = {glfw.KEY_ESCAPE: b"\x1b", glfw.KEY_ENTER: b"\r", glfw.KEY_KP_ENTER: b"\r",
@@ -346,11 +345,11 @@ class GlfwDriver(Driver):
                     character = self._chord(key, mods)
                 if character is not None:
                     chars[key] = character
-                    win.post_event(window, "keyboard", character, x, y, modifiers=mods)
+                    events.post_event(window, "keyboard", character, x, y, modifiers=mods)
                 else:
                     self._last_key[window.id] = key   # its character comes from on_char
             elif key in chars:
-                win.post_event(window, "keyboard_up", chars.pop(key), x, y, modifiers=mods)
+                events.post_event(window, "keyboard_up", chars.pop(key), x, y, modifiers=mods)
 
         def on_char(_h: Any, codepoint: int) -> None:
             character = chr(codepoint).encode("latin-1", "replace")[:1]
@@ -360,7 +359,7 @@ class GlfwDriver(Driver):
             if key is not None:
                 self._chars[window.id][key] = character
             x, y = position()
-            win.post_event(window, "keyboard", character, x, y, modifiers=self._modifiers(handle))
+            events.post_event(window, "keyboard", character, x, y, modifiers=self._modifiers(handle))
 
         def on_button(_h: Any, button: int, action: int, mods: int) -> None:
             glut_button = {glfw.MOUSE_BUTTON_LEFT: glut.GLUT_LEFT_BUTTON,
@@ -372,7 +371,7 @@ class GlfwDriver(Driver):
             else:
                 held.discard(glut_button)
             state = glut.GLUT_DOWN if action == glfw.PRESS else glut.GLUT_UP
-            win.post_event(window, "mouse", glut_button, state, *position(), modifiers=mods)
+            events.post_event(window, "mouse", glut_button, state, *position(), modifiers=mods)
 
         def on_scroll(_h: Any, dx: float, dy: float) -> None:
             x, y = position()
@@ -380,34 +379,34 @@ class GlfwDriver(Driver):
             for amount, positive, negative in ((dy, 3, 4), (dx, 6, 5)):
                 if amount:
                     button = positive if amount > 0 else negative
-                    win.post_event(window, "mouse", button, glut.GLUT_DOWN, x, y, modifiers=mods)
-                    win.post_event(window, "mouse", button, glut.GLUT_UP, x, y, modifiers=mods)
+                    events.post_event(window, "mouse", button, glut.GLUT_DOWN, x, y, modifiers=mods)
+                    events.post_event(window, "mouse", button, glut.GLUT_UP, x, y, modifiers=mods)
 
         def on_cursor(_h: Any, x: float, y: float) -> None:
             kind = "motion" if self._buttons[window.id] else "passive_motion"
-            win.post_event(window, kind, int(x), int(y), modifiers=self._modifiers(handle))
+            events.post_event(window, kind, int(x), int(y), modifiers=self._modifiers(handle))
 
         def on_enter(_h: Any, entered: int) -> None:
-            win.post_event(window, "entry", glut.GLUT_ENTERED if entered else glut.GLUT_LEFT)
+            events.post_event(window, "entry", glut.GLUT_ENTERED if entered else glut.GLUT_LEFT)
 
         def on_size(_h: Any, width: int, height: int) -> None:
             if width > 0 and height > 0:
-                win.post_event(window, "reshape", width, height)
+                events.post_event(window, "reshape", width, height)
 
         def on_move(_h: Any, x: int, y: int) -> None:
-            win.post_event(window, "position", x, y)
+            events.post_event(window, "position", x, y)
 
         def on_refresh(_h: Any) -> None:
-            win.post_event(window, "expose")
+            events.post_event(window, "expose")
 
         def on_close(_h: Any) -> None:
             glfw.set_window_should_close(handle, False)
-            win.post_event(window, "close")
+            events.post_event(window, "close")
 
         def on_iconify(_h: Any, iconified: int) -> None:
-            win.post_event(window, "status", glut.GLUT_HIDDEN if iconified else glut.GLUT_FULLY_RETAINED)
+            events.post_event(window, "status", glut.GLUT_HIDDEN if iconified else glut.GLUT_FULLY_RETAINED)
             if not iconified:
-                win.post_event(window, "expose")
+                events.post_event(window, "expose")
 
         callbacks = (on_key, on_char, on_button, on_scroll, on_cursor, on_enter, on_size, on_move,
                      on_refresh, on_close, on_iconify)
@@ -452,7 +451,7 @@ class GlfwDriver(Driver):
         return text.encode("latin-1", "replace")[:1]
 
     # --- frames ----------------------------------------------------------------------------------
-    def frame_done(self, frame: Frame, window: win.Window | None) -> None:
+    def frame_done(self, frame: Frame, window: session.Window | None) -> None:
         if window is None or window.native is None:
             return
         presenter = self._presenters.get(window.id)

@@ -44,9 +44,10 @@ from typing import Any
 
 from fixedgl import frames
 from fixedgl.context import Context
-from fixedgl.glut import GLUTError
+from fixedgl.glut import GLUTError, events, session
 from fixedgl.glut import constants as glut
-from fixedgl.glut import window as win
+from fixedgl.glut.init import deinitialize
+from fixedgl.glut.windows import close_destroyed_windows
 
 DRIVER_VARIABLE = "FIXEDGL_GLUT_DRIVER"
 
@@ -122,20 +123,20 @@ class Driver:
         return (round(width * 25.4 / 96), round(height * 25.4 / 96))
 
     # --- windows -------------------------------------------------------------------------------------
-    def window_created(self, window: win.Window) -> None:
+    def window_created(self, window: session.Window) -> None:
         """Make the window appear; report its size and status (as events)."""
 
-    def window_destroyed(self, window: win.Window) -> None: ...
+    def window_destroyed(self, window: session.Window) -> None: ...
 
-    def window_changed(self, window: win.Window, what: str) -> None:
+    def window_changed(self, window: session.Window, what: str) -> None:
         """The title or cursor of ``window`` changed."""
 
-    def warp_pointer(self, window: win.Window, x: int, y: int) -> None: ...
+    def warp_pointer(self, window: session.Window, x: int, y: int) -> None: ...
 
-    def apply_geometry(self, window: win.Window, work: set[str]) -> None:
+    def apply_geometry(self, window: session.Window, work: set[str]) -> None:
         """Carry out glutReshapeWindow / glutPositionWindow / glutFullScreen requests."""
 
-    def apply_visibility(self, window: win.Window) -> None:
+    def apply_visibility(self, window: session.Window) -> None:
         """Carry out glutShowWindow / glutHideWindow / glutIconifyWindow."""
 
     # --- events -------------------------------------------------------------------------------------
@@ -155,13 +156,13 @@ class Driver:
 
     # --- frames --------------------------------------------------------------------------------------
     def counts(self, ctx: Context, how: str) -> bool:
-        return win.finishes_frame(ctx, how)
+        return session.finishes_frame(ctx, how)
 
     def _frame_finished(self, ctx: Context, how: str) -> None:
         if self.finished or not self.counts(ctx, how):
             return
         self.frame_count += 1
-        window = win.window_of(ctx)
+        window = session.window_of(ctx)
         frame = Frame(self.frame_count, ctx, window.id if window else None, how, self.now())
         self.frame_done(frame, window)
         if self.on_frame is not None:
@@ -172,7 +173,7 @@ class Driver:
             if self.on_budget == "raise":
                 raise FrameBudgetReached(frame)
 
-    def frame_done(self, frame: Frame, window: win.Window | None) -> None:
+    def frame_done(self, frame: Frame, window: session.Window | None) -> None:
         """A frame was counted (the window driver shows it here)."""
 
 
@@ -213,27 +214,27 @@ class HeadlessDriver(Driver):
     def screen_size(self) -> tuple[int, int]:
         return self.screen
 
-    def window_created(self, window: win.Window) -> None:
-        win.post_event(window, "reshape", window.width, window.height)
-        win.post_event(window, "status", glut.GLUT_FULLY_RETAINED)
-        win.post_event(window, "expose")
+    def window_created(self, window: session.Window) -> None:
+        events.post_event(window, "reshape", window.width, window.height)
+        events.post_event(window, "status", glut.GLUT_FULLY_RETAINED)
+        events.post_event(window, "expose")
 
-    def apply_geometry(self, window: win.Window, work: set[str]) -> None:
-        if win.SIZE_WORK in work and window.requested_size is not None:
+    def apply_geometry(self, window: session.Window, work: set[str]) -> None:
+        if session.SIZE_WORK in work and window.requested_size is not None:
             width, height = window.requested_size
             window.requested_size = None
-            win.post_event(window, "reshape", max(width, 1), max(height, 1))
-        if win.POSITION_WORK in work and window.requested_position is not None:
+            events.post_event(window, "reshape", max(width, 1), max(height, 1))
+        if session.POSITION_WORK in work and window.requested_position is not None:
             x, y = window.requested_position
             window.requested_position = None
-            win.post_event(window, "position", x, y)
+            events.post_event(window, "position", x, y)
 
-    def apply_visibility(self, window: win.Window) -> None:
+    def apply_visibility(self, window: session.Window) -> None:
         if window.shown:
-            win.post_event(window, "status", glut.GLUT_FULLY_RETAINED)
-            win.post_event(window, "expose")
+            events.post_event(window, "status", glut.GLUT_FULLY_RETAINED)
+            events.post_event(window, "expose")
         else:
-            win.post_event(window, "status", glut.GLUT_HIDDEN)
+            events.post_event(window, "status", glut.GLUT_HIDDEN)
 
     def wait(self, timeout_ms: float | None) -> bool:
         if timeout_ms is None:
@@ -248,7 +249,7 @@ class HeadlessDriver(Driver):
         if self.clock == "virtual" and idled and not drew:
             self._virtual += self.idle_step_ms
 
-    def frame_done(self, frame: Frame, window: win.Window | None) -> None:
+    def frame_done(self, frame: Frame, window: session.Window | None) -> None:
         if self.clock == "virtual":
             self._virtual += self.frame_interval_ms
 
@@ -282,12 +283,12 @@ def use_driver(new: Driver) -> Driver:
     global _active
     previous, _active = _active, new
     if previous is not None and previous is not new:
-        for window in win.STATE.windows.values():
+        for window in session.STATE.windows.values():
             previous.window_destroyed(window)
         previous.stop()
-    if win.STATE.initialized:
+    if session.STATE.initialized:
         new.start()
-        for window in win.windows_in_order():
+        for window in events.windows_in_order():
             new.window_created(window)
     return new
 
@@ -312,8 +313,8 @@ def run_headless(frames: int | None = None, on_frame: FrameCallback | None = Non
 def reset() -> None:
     """End any GLUT session and forget the driver (for tests and repeated runs in one process)."""
     global _active
-    if win.STATE.initialized or win.STATE.windows:
-        win.deinitialize()
+    if session.STATE.initialized or session.STATE.windows:
+        deinitialize()
     if _active is not None:
         _active.stop()
     _active = None
@@ -323,7 +324,7 @@ def reset() -> None:
 
 def _run_timers(now: float) -> None:
     """fghCheckTimers: every timer due at ``now``, earliest first (new ones due by then too)."""
-    timers = win.STATE.timers
+    timers = session.STATE.timers
     while timers and timers[0].due <= now:
         timer = timers.pop(0)
         timer.callback(timer.value)
@@ -332,22 +333,22 @@ def _run_timers(now: float) -> None:
 def glutMainLoopEvent() -> None:
     """One pass of freeglut's loop: platform events, due timers, each window's work, then the
     destruction of windows glutDestroyWindow scheduled."""
-    win.require_init("glutMainLoopEvent")
+    session.require_init("glutMainLoopEvent")
     active = driver()
     active.poll()
-    for window in win.windows_in_order():
+    for window in events.windows_in_order():
         while window.events and not window.destroyed:
-            win.handle_event(window, window.events.popleft())
-    if win.STATE.timers:
+            events.handle_event(window, window.events.popleft())
+    if session.STATE.timers:
         _run_timers(active.now())
-    for window in win.windows_in_order():
+    for window in events.windows_in_order():
         if window.work and not window.destroyed:
-            win.process_work(window)
-    win.close_destroyed_windows()
+            events.process_work(window)
+    close_destroyed_windows()
 
 
 def _next_timer(active: Driver) -> float | None:
-    timers = win.STATE.timers
+    timers = session.STATE.timers
     if not timers:
         return None
     return max(timers[0].due - active.now(), 0.0)
@@ -355,14 +356,14 @@ def _next_timer(active: Driver) -> float | None:
 
 def glutMainLoop() -> None:
     """freeglut's glutMainLoop on the active driver (see the module docstring for how it ends)."""
-    win.require_init("glutMainLoop")
-    if not win.STATE.windows:
+    session.require_init("glutMainLoop")
+    if not session.STATE.windows:
         raise GLUTError(" ERROR:  glutMainLoop called with no windows created.")
     active = driver()
     if active.finished:
         return
     active.stop_reason = None
-    win.STATE.running = True
+    session.STATE.running = True
     idle_passes = 0
     reason = None
     while reason is None:
@@ -371,36 +372,36 @@ def glutMainLoop() -> None:
         idled = False
         if active.finished:
             reason = "frames"
-        elif not win.STATE.running:
+        elif not session.STATE.running:
             reason = "leave"
-        elif not any(w.parent is None for w in win.STATE.windows.values()):
+        elif not any(w.parent is None for w in session.STATE.windows.values()):
             reason = "no windows"
-        elif win.STATE.idle is not None:
-            win.STATE.idle()
+        elif session.STATE.idle is not None:
+            session.STATE.idle()
             idled = True
             if active.finished:
                 reason = "frames"
-        elif not win.pending_work() and not active.wait(_next_timer(active)):
+        elif not events.pending_work() and not active.wait(_next_timer(active)):
             reason = "idle"
         drew = active.frame_count > before
         active.after_pass(drew, idled)
         idle_passes = 0 if drew else idle_passes + 1
         if reason is None and active.stalled(idle_passes):
             reason = "stalled"
-    win.STATE.running = False
+    session.STATE.running = False
     active.stop_reason = reason
     if reason in ("frames", "idle", "stalled"):
         return          # the driver stopped the program: keep the session for inspection
-    action = win.STATE.action_on_window_close
-    win.deinitialize()
+    action = session.STATE.action_on_window_close
+    deinitialize()
     if action == glut.GLUT_ACTION_EXIT:
         raise SystemExit(0)
 
 
 def glutLeaveMainLoop() -> None:
     """End glutMainLoop after the current pass (and, with GLUT_ACTION_EXIT, the program)."""
-    win.require_init("glutLeaveMainLoop")
-    win.STATE.running = False
+    session.require_init("glutLeaveMainLoop")
+    session.STATE.running = False
 
 
 def glutCheckLoop() -> None:

@@ -54,9 +54,9 @@ def _float_array(values: Sequence[float], width: int = 3) -> np.ndarray:
 # --- drawing: fghDrawGeometrySolid / fghDrawGeometryWire (the GL 1.1 path) ----------------------
 
 def _visualize_normals() -> bool:
-    from fixedgl.glut import window
+    from fixedgl.glut import session
 
-    current = window.current_window_or_none()
+    current = session.current_window_or_none()
     return current is not None and current.visualize_normals
 
 
