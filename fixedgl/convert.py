@@ -68,6 +68,18 @@ def vector(call: str, value: Any, count: int) -> tuple[float, ...]:
     return tuple(float(v) for v in array[:count])
 
 
+def components(call: str, args: tuple[Any, ...], size: int, vector_form: bool) -> tuple[float, ...]:
+    """The ``size`` numbers of a per-vertex call: given one by one (``glVertex3f(x, y, z)``) or,
+    for its ``v`` form, as one sequence (``glVertex3fv(v)``)."""
+    if vector_form:
+        if len(args) != 1:
+            raise TypeError(f"{call} takes one sequence of {size} values, got {len(args)} arguments")
+        return vector(call, args[0], size)
+    if len(args) != size:
+        raise TypeError(f"{call} takes {size} arguments, got {len(args)}")
+    return tuple(scalar(call, a) for a in args)
+
+
 def matrix(call: str, value: Any) -> np.ndarray:
     """A 4x4 matrix from 16 numbers in GL's column-major order, as a row-major float64 array."""
     array = numeric_array(call, value, "16 numbers", 16).reshape(-1)

@@ -20,7 +20,9 @@ FLOAT_KINDS = ("f", "d")
 ALL_KINDS = ("b", "s", "i", "f", "d", "ub", "us", "ui")
 
 
-def _to_float(call: str, values: tuple[float, ...], kind: str, normalized: bool) -> tuple[float, ...]:
+def to_float(call: str, values: tuple[float, ...], kind: str, normalized: bool) -> tuple[float, ...]:
+    """Values of GL type ``kind`` ("b", "ub", ... "f", "d") as floats; integers mapped to [-1, 1] /
+    [0, 1] as GL 2.1 Table 2.9 says when ``normalized``, range-checked in any case."""
     if kind in FLOAT_KINDS:
         return values
     convert.check_integer_range(call, values, kind)
@@ -31,20 +33,10 @@ def _to_float(call: str, values: tuple[float, ...], kind: str, normalized: bool)
     return convert.normalized_unsigned(values, convert.UNSIGNED_BITS[kind])
 
 
-def _components(call: str, args: tuple[Any, ...], size: int, vector_form: bool) -> tuple[float, ...]:
-    if vector_form:
-        if len(args) != 1:
-            raise TypeError(f"{call} takes one sequence of {size} values, got {len(args)} arguments")
-        return convert.vector(call, args[0], size)
-    if len(args) != size:
-        raise TypeError(f"{call} takes {size} arguments, got {len(args)}")
-    return tuple(convert.scalar(call, a) for a in args)
-
-
 def _make(name: str, size: int, kind: str, vector_form: bool, normalized: bool,
           store: Callable[[Context, tuple[float, ...]], None]) -> Callable[..., None]:
     def impl(ctx: Context, *args: Any) -> None:
-        store(ctx, _to_float(name, _components(name, args, size, vector_form), kind, normalized))
+        store(ctx, to_float(name, convert.components(name, args, size, vector_form), kind, normalized))
 
     impl.__name__ = impl.__qualname__ = name
     impl.__doc__ = f"Set the current attribute from {size} GL{kind} values{' (a sequence)' * vector_form}."

@@ -338,14 +338,7 @@ def _eval_coord(ctx: Context, u: float, v: float | None = None) -> None:
 
 def _coord_function(name: str, size: int, vector_form: bool) -> Callable[..., None]:
     def impl(ctx: Context, *args: Any) -> None:
-        if vector_form:
-            if len(args) != 1:
-                raise TypeError(f"{name} takes one sequence of {size} values, got {len(args)} arguments")
-            values = convert.vector(name, args[0], size)
-        else:
-            if len(args) != size:
-                raise TypeError(f"{name} takes {size} arguments, got {len(args)}")
-            values = tuple(convert.scalar(name, a) for a in args)
+        values = convert.components(name, args, size, vector_form)
         _eval_coord(ctx, *(convert.as_gl_float(x) for x in values))
 
     impl.__name__ = impl.__qualname__ = name

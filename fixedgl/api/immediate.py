@@ -55,22 +55,9 @@ def glEnd(ctx: Context) -> None:
         draw_batch(ctx, batch)
 
 
-def _number(call: str, value: Any) -> float:
-    if isinstance(value, float):
-        return value
-    return convert.scalar(call, value)
-
-
 def _vertex_function(name: str, size: int, vector_form: bool) -> Callable[..., None]:
     def impl(ctx: Context, *args: Any) -> None:
-        if vector_form:
-            if len(args) != 1:
-                raise TypeError(f"{name} takes one sequence of {size} values, got {len(args)} arguments")
-            values = convert.vector(name, args[0], size)
-        else:
-            if len(args) != size:
-                raise TypeError(f"{name} takes {size} arguments, got {len(args)}")
-            values = tuple(_number(name, a) for a in args)
+        values = convert.components(name, args, size, vector_form)
         position = values + (0.0, 1.0)[size - 2:]  # z = 0, w = 1 where not given
         if ctx.immediate is not None:  # outside glBegin/glEnd a vertex does nothing
             ctx.immediate.add_vertex(position, ctx.current)  # type: ignore[arg-type]

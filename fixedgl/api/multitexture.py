@@ -14,7 +14,8 @@ from collections.abc import Callable
 from typing import Any
 
 from fixedgl import constants as gl
-from fixedgl.api.current import _components, _to_float
+from fixedgl import convert
+from fixedgl.api.current import to_float
 from fixedgl.context import Context
 from fixedgl.entry import entry_point
 from fixedgl.errors import invalid_enum
@@ -71,7 +72,7 @@ def _multi_texcoord(name: str, size: int, kind: str, vector_form: bool) -> Calla
     target is accepted, without an error)."""
 
     def impl(ctx: Context, target: int, *args: Any) -> None:
-        coords = _to_float(name, _components(name, args, size, vector_form), kind, False)
+        coords = to_float(name, convert.components(name, args, size, vector_form), kind, False)
         store_texture_coords(ctx, int(target) & (MAX_TEXTURE_UNITS - 1), coords)
 
     impl.__name__ = impl.__qualname__ = name
