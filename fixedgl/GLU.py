@@ -13,7 +13,9 @@ SGI's libGLU (as Mesa ships it) reimplemented on top of ``fixedgl.GL``:
 * gluErrorString, gluGetString, gluCheckExtension;
 * every GLU constant with PyOpenGL's values.
 
-Not implemented: NURBS, the tessellator.
+* the tessellator: gluNewTess, gluTessCallback, gluTessVertex & co. (fixedgl.glu.tessellator).
+
+Not implemented: NURBS.
 """
 
 from fixedgl.glu.constants import *  # noqa: F403
@@ -30,4 +32,5 @@ from fixedgl.glu.quadrics import (
     gluQuadricTexture, gluSphere,
 )
 from fixedgl.glu.strings import gluCheckExtension, gluErrorString, gluGetString
+from fixedgl.glu.tessellator import *  # noqa: F403
 from fixedgl.pyopengl.glu_names import *  # noqa: F403  (PyOpenGL's error classes and types)
