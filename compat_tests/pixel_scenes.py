@@ -963,3 +963,7 @@ def textured_pixel_rectangles(gl: GLModule) -> None:
         gl.glRasterPos2i(8, 70 + 16 * row)
         for _ in range(10):
             gl.glBitmap(8, 13, 0.0, 0.0, 11.0, 0.0, GLYPH_A)
+
+
+# The fragment stages' scenes (fog, stencil, polygon offset) register here too.
+from compat_tests import pixel_scenes_fragments  # noqa: E402, F401

@@ -22,6 +22,7 @@ from fixedgl.pipeline.vertices import (
     BACK_SECONDARY,
     CLIP,
     COLORS,
+    EYE,
     FRONT,
     FRONT_SECONDARY,
     TEXCOORD,
@@ -36,6 +37,7 @@ from fixedgl.pipeline.vertices import (
 class Emitted:
     """Primitives ready for the sink, (M, k, ...) arrays; ``source`` orders them.
 
+    Fog's eye distances need the eye coordinates (given only with fog enabled).
     Triangles also carry their back-face colors (two-sided lighting, chosen once the facing of
     each emitted triangle is known), their boundary edges and whether they start a polygon.
     """
@@ -49,9 +51,10 @@ class Emitted:
     back_secondary: np.ndarray | None = None
     edges: np.ndarray | None = None  # (M, 3) bool
     starts: np.ndarray | None = None  # (M,) bool
+    eye: np.ndarray | None = None  # (M, k, 4) eye coordinates, when fog reads them
 
     FIELDS = ("source", "window", "primary", "secondary", "texcoords", "back_primary", "back_secondary",
-              "edges", "starts")
+              "edges", "starts", "eye")
 
     def select(self, index: np.ndarray | slice) -> Emitted:
         return Emitted(*(None if getattr(self, f) is None else getattr(self, f)[index] for f in self.FIELDS))
@@ -144,7 +147,8 @@ def _from_vertices(ctx: Context, verts: Vertices, corners: np.ndarray, source: n
     front = face(0)
     back = face(2) if both_faces else (None, None)
     return Emitted(source, verts.window[corners] if window is None else window, *front,
-                   _gather(verts.texcoords, corners), *back)
+                   _gather(verts.texcoords, corners), *back,
+                   eye=verts.eye[corners] if ctx.enabled[gl.GL_FOG] else None)
 
 
 def _from_rows(ctx: Context, pieces: list[np.ndarray], source: list[int],
@@ -156,7 +160,8 @@ def _from_rows(ctx: Context, pieces: list[np.ndarray], source: list[int],
     rows = np.array(pieces)
     back = (rows[:, :, BACK], rows[:, :, BACK_SECONDARY]) if both_faces else (None, None)
     return Emitted(np.array(source), window_coordinates(ctx, rows[:, :, CLIP]), rows[:, :, FRONT],
-                   rows[:, :, FRONT_SECONDARY], rows[:, :, TEXCOORD], *back)
+                   rows[:, :, FRONT_SECONDARY], rows[:, :, TEXCOORD], *back,
+                   eye=rows[:, :, EYE] if ctx.enabled[gl.GL_FOG] else None)
 
 
 def _clip_rows(ctx: Context, verts: Vertices, corners: np.ndarray,
@@ -247,47 +252,52 @@ def _triangles(ctx: Context, verts: Vertices, found: assembly.Triangles, edge_fl
         emitted.secondary = np.where(back, emitted.back_secondary, emitted.secondary)
     modes = np.where(front_facing, ctx.polygon.front_mode, ctx.polygon.back_mode)
     if np.all(modes == gl.GL_FILL):
-        _emit(ctx, "triangles", emitted)
+        _emit(ctx, "triangles", emitted, front_facing)
         return
     for n in range(len(emitted.source)):  # unfilled polygons are rare and small: one by one
         one = emitted.select(slice(n, n + 1))
-        _emit_unfilled(ctx, int(modes[n]), one, one.edges[0], bool(one.starts[0]))
+        _emit_unfilled(ctx, int(modes[n]), one, one.edges[0], bool(one.starts[0]), front_facing[n:n + 1])
 
 
 def _corner(one: Emitted, corners: list[int]) -> Emitted:
     return Emitted(one.source, one.window[:, corners], one.primary[:, corners], one.secondary[:, corners],
-                   one.texcoords[:, corners])
+                   one.texcoords[:, corners], eye=None if one.eye is None else one.eye[:, corners])
 
 
-def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, starts_polygon: bool) -> None:
+def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, starts_polygon: bool,
+                   front_facing: np.ndarray) -> None:
     """One triangle in GL_LINE or GL_POINT mode: its boundary edges c->a, a->b, b->c, or the
-    vertices starting them, in Mesa's order."""
+    vertices starting them, in Mesa's order (with the triangle's facing, for the stencil test)."""
     if mode == gl.GL_FILL:
-        _emit(ctx, "triangles", one)
+        _emit(ctx, "triangles", one, front_facing)
         return
     if starts_polygon and mode == gl.GL_LINE:
         ctx.feedback.line_reset_pending = True  # consumed by the next line record, wherever it is
     if mode == gl.GL_POINT:
         for corner in (0, 1, 2):
             if edges[corner]:
-                _emit(ctx, "points", _corner(one, [corner]))
+                _emit(ctx, "points", _corner(one, [corner]), front_facing)
         return
     for start in (2, 0, 1):
         if edges[start]:
-            _emit(ctx, "lines", _corner(one, [start, (start + 1) % 3]))
+            _emit(ctx, "lines", _corner(one, [start, (start + 1) % 3]), front_facing)
 
 
 FLOAT32_MAX = float(np.finfo(np.float32).max)
 TOKENS = {"points": gl.GL_POINT_TOKEN, "lines": gl.GL_LINE_TOKEN, "triangles": gl.GL_POLYGON_TOKEN}
 
 
-def _emit(ctx: Context, kind: str, out: Emitted | None) -> None:
+def _emit(ctx: Context, kind: str, out: Emitted | None, front_facing: np.ndarray | None = None) -> None:
+    """Hand ``out`` to the render mode's sink; ``front_facing``: the facing of each of its
+    primitives, or of the polygon they are the edges or vertices of (None: front)."""
     if out is None or len(out.source) == 0:
         return
     # A clipped vertex whose w cancelled to (nearly) 0 has no window position GL's float32 can hold.
     finite = np.all(np.abs(out.window) <= FLOAT32_MAX, axis=(1, 2))
     if not finite.all():
         out = out.select(finite)
+        if front_facing is not None:
+            front_facing = front_facing[finite]
         if len(out.source) == 0:
             return
     if ctx.render_mode == gl.GL_FEEDBACK:
@@ -304,4 +314,5 @@ def _emit(ctx: Context, kind: str, out: Emitted | None) -> None:
     elif ctx.render_mode == gl.GL_SELECT:
         note_hit(ctx, out.window[:, :, 2])
     elif ctx.raster is not None:
-        ctx.raster.draw(WindowPrimitives(kind, out.window, out.primary, out.secondary, out.texcoords))
+        ctx.raster.draw(WindowPrimitives(kind, out.window, out.primary, out.secondary, out.texcoords,
+                                         eye=out.eye, front_facing=front_facing))

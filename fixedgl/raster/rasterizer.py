@@ -12,11 +12,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from fixedgl import constants as gl
 from fixedgl.pipeline.batch import WindowPrimitives
-from fixedgl.raster import lines, points, triangles
-from fixedgl.raster.fragments import Fragments, active_texture, needs_lod, process
+from fixedgl.raster import lines, points, stages, triangles
 from fixedgl.raster.framebuffer import Framebuffer, Rect
+from fixedgl.raster.stages import scissor
 
 if TYPE_CHECKING:
     from fixedgl.context import Context
@@ -38,15 +37,14 @@ class Rasterizer:
 
     def region(self) -> Rect:
         """Where fragments may be written: the window, cut by the scissor box when enabled."""
-        ctx = self.ctx
-        box = ctx.scissor.box if ctx.enabled[gl.GL_SCISSOR_TEST] else None
-        return self.framebuffer.rect(box)
+        return scissor.region(scissor.snapshot(self.ctx), self.framebuffer)
 
     def draw(self, primitives: WindowPrimitives) -> None:
         ctx = self.ctx
-        region = self.region()
+        state = stages.snapshot(ctx)
+        region = scissor.region(state.scissor, self.framebuffer)
         if primitives.kind == "triangles":
-            derivatives = needs_lod(active_texture(ctx))
+            derivatives = state.texturing is not None and state.texturing.derivatives
             chunks = triangles.rasterize(primitives.window, region, self.framebuffer.height, derivatives)
         elif primitives.kind == "lines":
             chunks = [lines.rasterize(primitives.window, ctx.line.width, region, self.framebuffer.height)]
@@ -54,10 +52,7 @@ class Rasterizer:
             chunks = [points.rasterize(primitives.window, ctx.point.size, region)]
         for fragments in chunks:
             if fragments is not None and len(fragments):
-                self._apply(fragments, primitives)
-
-    def _apply(self, fragments: Fragments, primitives: WindowPrimitives) -> None:
-        process(self.ctx, self.framebuffer, fragments, primitives)
+                stages.run(state, self.framebuffer, fragments, primitives, ctx.queries.count_samples)
 
     def image(self) -> np.ndarray:
         """The frame: (height, width, 4) uint8 RGBA, top row first."""

@@ -1,9 +1,9 @@
 """Pixel rectangles and bitmaps as fragments (GL 2.1 sections 3.6.4 and 3.7).
 
 glDrawPixels, glCopyPixels and glBitmap produce fragments at the raster position; they go through
-the same per-fragment operations as primitives (:func:`fixedgl.raster.fragments.write`: alpha
-test, depth test, blending, masks), cut to the scissor box here as the rasterizers cut theirs.
-Image pixel (i, j) under zoom (zx, zy) covers the window rectangle from (x + zx i, y + zy j) to
+the same per-fragment operations as primitives (:func:`fixedgl.raster.stages.write_colored`:
+alpha test, stencil and depth tests, blending, masks), cut to the scissor box here as the rasterizers
+cut theirs. Image pixel (i, j) under zoom (zx, zy) covers the window rectangle from (x + zx i, y + zy j) to
 (x + zx (i + 1), y + zy (j + 1)); the fragments are the pixels whose centers lie inside it.
 Color images of glDrawPixels and bitmaps are textured (GL_TEXTURE_2D of unit 0) at the raster
 position's texture coordinates, one texel for the whole rectangle, as Mesa does; depth images and
@@ -18,9 +18,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from fixedgl.raster.fragments import Fragments, active_texture, write
+from fixedgl.raster.fragments import Fragments, active_texture
 from fixedgl.raster.framebuffer import Rect
 from fixedgl.raster.rasterizer import Rasterizer
+from fixedgl.raster.stages import write_colored
 from fixedgl.raster.textures import apply_env, sample
 
 if TYPE_CHECKING:
@@ -80,7 +81,7 @@ def _write(ctx: Context, raster: Rasterizer, wx: np.ndarray, wy: np.ndarray, z: 
     if textured:
         colors = _textured(ctx, colors)
     fragments = Fragments(wx, wy, z, np.zeros(len(wx), dtype=np.intp), weights=np.ones((len(wx), 1)))
-    write(ctx, raster.framebuffer, fragments, np.asarray(colors, dtype=np.float32))
+    write_colored(ctx, raster.framebuffer, fragments, np.asarray(colors, dtype=np.float32))
 
 
 def draw_colors(ctx: Context, x: int, y: int, z: float, rgba: np.ndarray,
