@@ -41,7 +41,7 @@ FRAME_XFAILS = {
     "multitex": "texture unit 1 (multitexture) is not drawn yet",
     "texture3d": "3D textures (GL_TEXTURE_3D) are not drawn yet",
     "cubemap": "cube map textures (GL_TEXTURE_CUBE_MAP) are not drawn yet",
-    "fogcoord": "per-vertex fog coordinates (glFogCoord inside glBegin/glEnd) are not drawn yet: the current one is",
+    "fogcoord": "per-vertex fog coordinates (glFogCoord in glBegin/glEnd) are not drawn, the current one is",
     "pointp": "point size attenuation (GL_POINT_DISTANCE_ATTENUATION) and GL_POINT_SMOOTH are not drawn yet",
     "colormat": "glEnable(GL_COLOR_MATERIAL) copies the current color (Mesa waits for a color change)",
     # Each jittered pass alone matches Mesa. Mesa's GLX window buffer is sRGB, and glAccum converts it:
