@@ -241,3 +241,22 @@ def glu_mipmaps_3d_scaled_rgb_ushort(gl: GLModule) -> dict[str, Any]:
 def glu_mipmaps_3d_scaled_float(gl: GLModule) -> dict[str, Any]:
     """3x9x5 luminance-alpha floats scaled to 4x8x4."""
     return _build_3d(gl, (3, 9, 5), gl.GL_LUMINANCE_ALPHA, gl.GL_FLOAT, np.float32, 2, 11)
+
+
+@scene
+def glu_mipmaps_2d_swap_bytes(gl: GLModule) -> dict[str, Any]:
+    """GL_UNPACK_SWAP_BYTES with 16-bit data, scaled (6x3) and as given (4x2); restored after."""
+    glu = _glu(gl)
+    results = []
+    for width, height in ((6, 3), (4, 2)):
+        data = _image((height, width, 2), np.uint16, width)
+        gl.glPixelStorei(gl.GL_UNPACK_SWAP_BYTES, 1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, width)
+        code = glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_LUMINANCE16_ALPHA16, width, height,
+                                     gl.GL_LUMINANCE_ALPHA, gl.GL_UNSIGNED_SHORT, data)
+        swap = int(gl.glGetIntegerv(gl.GL_UNPACK_SWAP_BYTES))
+        gl.glPixelStorei(gl.GL_UNPACK_SWAP_BYTES, 0)
+        results.append({"code": int(code), "swap": swap, "error": gl.glGetError(),
+                        "levels": _levels(gl, gl.GL_TEXTURE_2D, gl.GL_LUMINANCE_ALPHA, gl.GL_UNSIGNED_SHORT,
+                                          np.uint16)})
+    return {"results": results}

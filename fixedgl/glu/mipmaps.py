@@ -29,12 +29,16 @@ Return codes are libGLU's: 0, GLU_INVALID_ENUM (an unknown format or type, GL_ST
 GLU_INVALID_OPERATION (a packed type with a format of another size), GLU_INVALID_VALUE (a size
 below 1, levels out of order). Types: GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT and GL_FLOAT in every
 color format. The other types libGLU accepts (signed and 32-bit integers, packed types,
-GL_BITMAP) return GLU_INVALID_ENUM here. GL_UNPACK_SWAP_BYTES is not applied (fixedgl does not
-swap bytes; PyOpenGL keeps it off).
+GL_BITMAP) return GLU_INVALID_ENUM here. The client's image is read through its unpack modes
+except byte swapping, which libGLU applies only where GL does the reading: to level 0 of an
+image already of power-of-two sizes (2D; 3D follows the same rule and the 16-bit 1D builder
+ignores swapping: neither compared with libGLU). Levels are uploaded with alignment 1, no skips
+and no swapping, then the modes are restored.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any
 
@@ -56,7 +60,7 @@ LEGAL_TYPES = (gl.GL_BITMAP, *transfer.TYPES, *transfer.PACKED_TYPES)
 SUPPORTED_TYPES = {gl.GL_UNSIGNED_BYTE: np.dtype(np.uint8), gl.GL_UNSIGNED_SHORT: np.dtype(np.uint16),
                    gl.GL_FLOAT: np.dtype(np.float32)}
 UNPACK_MODES = (gl.GL_UNPACK_ALIGNMENT, gl.GL_UNPACK_ROW_LENGTH, gl.GL_UNPACK_SKIP_ROWS,
-                gl.GL_UNPACK_SKIP_PIXELS)
+                gl.GL_UNPACK_SKIP_PIXELS, gl.GL_UNPACK_SWAP_BYTES)
 
 
 # --- argument checks (checkMipmapArgs, isLegalLevels) --------------------------------------------
@@ -100,20 +104,26 @@ def compute_log(value: int) -> int:
 
 def _pixel_store(gl_module: Any) -> PixelStoreState:
     """The client's pixel store modes, read back from GL as libGLU's ``retrieveStoreModes`` does."""
-    def get(pname: int) -> int:
-        return int(gl_module.glGetIntegerv(pname))
-    return PixelStoreState(
-        pack_alignment=get(gl.GL_PACK_ALIGNMENT), unpack_alignment=get(gl.GL_UNPACK_ALIGNMENT),
-        pack_row_length=get(gl.GL_PACK_ROW_LENGTH), unpack_row_length=get(gl.GL_UNPACK_ROW_LENGTH),
-        pack_skip_rows=get(gl.GL_PACK_SKIP_ROWS), unpack_skip_rows=get(gl.GL_UNPACK_SKIP_ROWS),
-        pack_skip_pixels=get(gl.GL_PACK_SKIP_PIXELS), unpack_skip_pixels=get(gl.GL_UNPACK_SKIP_PIXELS))
+    values = {name: gl_module.glGetIntegerv(getattr(gl, f"GL_{name.upper()}"))
+              for name in PixelStoreState.__dataclass_fields__}
+    return PixelStoreState(**{name: type(getattr(PixelStoreState, name))(int(value))
+                              for name, value in values.items()})
 
 
 def _read_image(call: str, data: Any, width: int, rows: int, format: int, type: int,
                 store: PixelStoreState) -> np.ndarray:
-    """The client's image as (rows, width, components) values of ``type``, through the unpack modes."""
-    groups = transfer.unpack_groups(call, data, width, rows, format, type, store)
+    """The client's image as (rows, width, components) values of ``type``, through the unpack modes
+    but GL_UNPACK_SWAP_BYTES: libGLU's filters read the elements as they are in memory (checked
+    against libGLU on Mesa)."""
+    unswapped = dataclasses.replace(store, unpack_swap_bytes=False)
+    groups = transfer.unpack_groups(call, data, width, rows, format, type, unswapped)
     return groups.astype(SUPPORTED_TYPES[type])
+
+
+def _as_client_sent(image: np.ndarray, store: PixelStoreState) -> np.ndarray:
+    """An image libGLU hands GL unchanged (level 0 at its own size), as GL unpacks it with the
+    client's byte swapping, which libGLU leaves on for that upload."""
+    return image.byteswap() if store.unpack_swap_bytes and image.dtype.itemsize > 1 else image
 
 
 def _to_ushort(image: np.ndarray, index: bool = False) -> np.ndarray:
@@ -388,7 +398,8 @@ def scale_ushort(image: np.ndarray, width: int, height: int) -> np.ndarray:
 # --- uploads -------------------------------------------------------------------------------------
 
 class _TightUnpack:
-    """Unpack alignment 1 and no row length or skips while GLU uploads, then the client's modes."""
+    """Unpack alignment 1, no row length, skips or byte swapping while GLU uploads, then the
+    client's modes."""
 
     def __init__(self, gl_module: Any, extra: tuple[int, ...] = ()) -> None:
         self.gl = gl_module
@@ -500,16 +511,19 @@ def _build_2d(call: str, target: int, internal: int, width: int, height: int, wi
               data: Any) -> int:
     gl_module = gl_target()
     levels = max(compute_log(width_pow2), compute_log(height_pow2)) + user_level
-    image = _read_image(call, data, width, height, format, type, _pixel_store(gl_module))
-    if (width, height) != (width_pow2, height_pow2):
+    store = _pixel_store(gl_module)
+    image = _read_image(call, data, width, height, format, type, store)
+    scaled = (width, height) != (width_pow2, height_pow2)
+    if scaled:
         image = scale_box(image, width_pow2, height_pow2)
     with _TightUnpack(gl_module):
         for level in range(user_level, levels + 1):
             if level > user_level:
                 image = halve(image)
+            upload = image if scaled or level > user_level else _as_client_sent(image, store)
             if base_level <= level <= max_level:
                 gl_module.glTexImage2D(target, level, internal, image.shape[1], image.shape[0], 0, format,
-                                       type, np.ascontiguousarray(image))
+                                       type, np.ascontiguousarray(upload))
     return 0
 
 
@@ -579,7 +593,8 @@ def _build_3d(call: str, target: int, internal: int, sizes: tuple[int, int, int]
     gl_module = gl_target()
     width, height, depth = sizes
     levels = max(compute_log(size) for size in fitted) + user_level
-    image = _read_image(call, data, width, height * depth, format, type, _pixel_store(gl_module))
+    store = _pixel_store(gl_module)
+    image = _read_image(call, data, width, height * depth, format, type, store)
     image = image.reshape(depth, height, width, -1)
     if sizes != fitted:
         index = format in transfer.INDEX_FORMATS
@@ -592,10 +607,11 @@ def _build_3d(call: str, target: int, internal: int, sizes: tuple[int, int, int]
         for level in range(user_level, levels + 1):
             if level > user_level:
                 image = halve_3d(image)
+            upload = image if sizes != fitted or level > user_level else _as_client_sent(image, store)
             if base_level <= level <= max_level:
                 depth, height, width = image.shape[:3]
                 gl_module.glTexImage3D(target, level, internal, width, height, depth, 0, format, type,
-                                       np.ascontiguousarray(image))
+                                       np.ascontiguousarray(upload))
     return 0
 
 
