@@ -23,6 +23,8 @@ MODULES = (
     "compat_tests.scenes.pixel_store",
     "compat_tests.scenes.pixels_state",
     "compat_tests.scenes.glu_mipmaps",
+    "compat_tests.scenes.glu_tess",
+    "compat_tests.scenes.rasterizer_discard",
 )
 
 

@@ -234,9 +234,10 @@ class Arrangement:
                     container = g
             if container in holes:
                 holes[container].append(f)
+                inside.add(f)  # the outer cycle of a piece inside an accepted face is part of that face
 
         result = Region()
-        for f in sorted(inside):
+        for f in sorted(holes):
             loops = [[u for u, _ in cycles[f]]] + [[u for u, _ in cycles[h]] for h in holes[f]]
             for tri in triangulate(pts, loops):
                 result.triangles.append(tri)

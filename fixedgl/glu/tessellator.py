@@ -404,10 +404,14 @@ def gluTessProperty(tess: Any, which: int, value: float) -> None:
             return
         tessellator.tolerance = value
     elif which == glu.GLU_TESS_WINDING_RULE:
-        if value != math.trunc(value) or int(value) not in _RULES:
-            tessellator.error(glu.GLU_INVALID_VALUE)
-            return
-        tessellator.winding_rule = convert.named(int(value), _RULES)
+        if not math.isfinite(value) or value != math.trunc(value) or value < 0:
+            tessellator.error(glu.GLU_INVALID_VALUE)  # not a GLenum
+        elif int(value) in _RULES:
+            tessellator.winding_rule = convert.named(int(value), _RULES)
+        else:
+            # libGLU's switch falls through here into the GLU_TESS_BOUNDARY_ONLY case: no error,
+            # and boundary-only is turned on.
+            tessellator.boundary_only = value != 0
     elif which == glu.GLU_TESS_BOUNDARY_ONLY:
         tessellator.boundary_only = value != 0
     else:
