@@ -4,6 +4,8 @@ fixedgl's rasterizer and compared with Mesa's frames (registered in
 
 from __future__ import annotations
 
+import numpy as np
+
 from compat_tests.mesa import GLModule
 from compat_tests.pixel_scenes import (
     checkerboard,
@@ -155,3 +157,263 @@ def fog_depth_through_the_eye_plane(gl: GLModule) -> None:
         for x, z in ((124, -6.0), (4, 6.0)):
             gl.glVertex3f(x, y + 32, z)
         gl.glEnd()
+
+
+# --- the stencil test ----------------------------------------------------------------------------
+
+PALETTE = ((0.1, 0.1, 0.1), (0.9, 0.2, 0.2), (0.2, 0.9, 0.2), (0.2, 0.3, 0.9), (0.9, 0.9, 0.2),
+           (0.9, 0.3, 0.9), (0.2, 0.9, 0.9), (1.0, 0.6, 0.2), (0.6, 0.4, 0.2))
+
+
+def _show_stencil(gl: GLModule, values: tuple[int, ...] = tuple(range(9)) + (253, 254, 255)) -> None:
+    """Paint each pixel by its stencil index: index ``values[k]`` in a color of its own (others stay)."""
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilMask(0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    gl.glColorMask(True, True, True, True)
+    ortho(gl)
+    for k, value in enumerate(values):
+        gl.glStencilFunc(gl.GL_EQUAL, value, 0xFF)
+        red, green, blue = PALETTE[k % len(PALETTE)]
+        flat_quad(gl, 0, 0, 128, 128, (red, green, blue * (1.0 if k < len(PALETTE) else 0.5), 1.0))
+    gl.glDisable(gl.GL_STENCIL_TEST)
+
+
+def _clear_all(gl: GLModule, stencil: int = 0) -> None:
+    gl.glClearColor(0.0, 0.0, 0.0, 1.0)
+    gl.glClearStencil(stencil)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+
+
+def _diamond(gl: GLModule, cx: float, cy: float, r: float) -> None:
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((cx, cy - r), (cx + r, cy), (cx, cy + r), (cx - r, cy)):
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+@pixel_scene()
+def stencil_masked_quads(gl: GLModule) -> None:
+    """A diamond drawn into the stencil buffer only (color mask off, GL_REPLACE 1), then striped
+    quads drawn where the index is 1 (GL_EQUAL) and others where it is not (GL_NOTEQUAL)."""
+    _clear_all(gl)
+    ortho(gl)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glColorMask(False, False, False, False)
+    gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+    _diamond(gl, 64, 64, 50)
+    gl.glColorMask(True, True, True, True)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    for k in range(8):
+        gl.glStencilFunc(gl.GL_EQUAL if k % 2 else gl.GL_NOTEQUAL, 1, 0xFF)
+        flat_quad(gl, 16 * k, 0, 16 * k + 16, 128, (*PALETTE[k + 1], 1.0))
+
+
+@pixel_scene()
+def stencil_counting_overlaps(gl: GLModule) -> None:
+    """Overlapping diamonds counted in the stencil buffer with each operation, the counts shown
+    as colors: GL_INCR and GL_INCR_WRAP from 0, GL_DECR and GL_DECR_WRAP from 2 (wrapping to 255),
+    GL_INVERT, GL_ZERO, in four quarters (the scissor box) and a glStencilMask of 0x03."""
+    gl.glClearColor(0.0, 0.0, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    ortho(gl)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    quarters = (("GL_INCR", 0, 0xFF, 0, 0), ("GL_INCR_WRAP", 254, 0xFF, 64, 0),
+                ("GL_DECR", 2, 0xFF, 0, 64), ("GL_DECR_WRAP", 1, 0xFF, 64, 64))
+    for op, start, mask, x, y in quarters:
+        gl.glScissor(x, y, 64, 64)
+        gl.glClearStencil(start)
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilMask(mask)
+        gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
+        gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, getattr(gl, op))
+        gl.glColorMask(False, False, False, False)
+        for cx, cy in ((24, 24), (40, 24), (32, 40), (32, 30)):
+            _diamond(gl, x + cx, y + cy, 18)
+        gl.glColorMask(True, True, True, True)
+    gl.glScissor(0, 0, 128, 128)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glStencilMask(0x03)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_INVERT)
+    gl.glColorMask(False, False, False, False)
+    _diamond(gl, 64, 64, 14)
+    gl.glStencilMask(0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_ZERO)
+    _diamond(gl, 64, 64, 5)
+    _show_stencil(gl)
+
+
+@pixel_scene()
+def stencil_functions_and_masks(gl: GLModule) -> None:
+    """Each stencil function against indices 0..7 in columns (drawn with GL_REPLACE), with a
+    reference of 3 or 5 and value masks 0xFF and 0x06, one row per function."""
+    _clear_all(gl)
+    ortho(gl)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+    gl.glColorMask(False, False, False, False)
+    for column in range(8):
+        gl.glStencilFunc(gl.GL_ALWAYS, column, 0xFF)
+        flat_quad(gl, 16 * column, 0, 16 * column + 16, 128, (1.0, 1.0, 1.0, 1.0))
+    gl.glColorMask(True, True, True, True)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    functions = ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL", "GL_GEQUAL",
+                 "GL_ALWAYS")
+    for row, func in enumerate(functions):
+        for half, (ref, mask) in enumerate(((3, 0xFF), (5, 0x06))):
+            gl.glStencilFunc(getattr(gl, func), ref, mask)
+            y = 16 * row + 8 * half
+            flat_quad(gl, 0, y, 128, y + 8, (*PALETTE[row + 1], 1.0))
+
+
+@pixel_scene()
+def stencil_depth_fail_and_reflection(gl: GLModule) -> None:
+    """A reflection, as the Red Book and NeHe do it: a floor marks the stencil buffer, the
+    mirrored object is drawn only there, the floor blended over it, then the object; and the
+    depth-fail operation (GL_INCR on zfail, GL_DECR on zpass) counting a sphere's hidden parts."""
+    _clear_all(gl)
+    perspective(gl, 45.0, 1.0, 1.0, 30.0)
+    gl.glTranslatef(0.0, -0.8, -6.0)
+    gl.glRotatef(25.0, 1.0, 0.0, 0.0)
+    glu = __import__("compat_tests.pixel_scenes", fromlist=["glu_of"]).glu_of(gl)
+    quadric = glu.gluNewQuadric()
+    gl.glEnable(gl.GL_DEPTH_TEST)
+
+    def floor(rgba: tuple[float, ...]) -> None:
+        gl.glColor4f(*rgba)
+        gl.glBegin(gl.GL_QUADS)
+        for x, z in ((-2, 2), (2, 2), (2, -2), (-2, -2)):
+            gl.glVertex3f(x, 0.0, z)
+        gl.glEnd()
+
+    def ball(color: tuple[float, ...]) -> None:
+        gl.glColor3f(*color)
+        gl.glPushMatrix()
+        gl.glTranslatef(0.0, 0.9, 0.0)
+        glu.gluSphere(quadric, 0.7, 20, 14)
+        gl.glPopMatrix()
+
+    gl.glColorMask(False, False, False, False)
+    gl.glDepthMask(False)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
+    gl.glStencilOp(gl.GL_REPLACE, gl.GL_REPLACE, gl.GL_REPLACE)
+    floor((1.0, 1.0, 1.0, 1.0))
+    gl.glColorMask(True, True, True, True)
+    gl.glDepthMask(True)
+    gl.glStencilFunc(gl.GL_EQUAL, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    gl.glPushMatrix()
+    gl.glScalef(1.0, -1.0, 1.0)
+    ball((0.3, 0.5, 0.9))
+    gl.glPopMatrix()
+    gl.glDisable(gl.GL_STENCIL_TEST)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    floor((0.8, 0.8, 0.8, 0.6))
+    gl.glDisable(gl.GL_BLEND)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_INCR, gl.GL_DECR)
+    ball((0.9, 0.6, 0.2))
+    gl.glDepthFunc(gl.GL_LEQUAL)
+    gl.glColorMask(False, False, False, False)
+    gl.glPushMatrix()
+    gl.glTranslatef(0.6, 0.0, 0.3)
+    ball((0.0, 0.0, 0.0))  # hidden in part behind the first ball
+    gl.glPopMatrix()
+    gl.glColorMask(True, True, True, True)
+    gl.glDepthFunc(gl.GL_LESS)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+    _show_stencil(gl, (2, 3, 255))
+    gl.glDisable(gl.GL_BLEND)
+    glu.gluDeleteQuadric(quadric)
+
+
+@pixel_scene()
+def stencil_two_sided(gl: GLModule) -> None:
+    """glStencilFuncSeparate / glStencilOpSeparate / glStencilMaskSeparate: front faces increment,
+    back faces decrement (wrapping) with a write mask of 0x0F, on a fan of triangles of both
+    windings, filled and (back faces) in GL_LINE and GL_POINT modes, whose edges and vertices
+    llvmpipe draws as front facing; then front-only and back-only tests."""
+    _clear_all(gl, 4)
+    ortho(gl)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFuncSeparate(gl.GL_FRONT, gl.GL_ALWAYS, 0, 0xFF)
+    gl.glStencilFuncSeparate(gl.GL_BACK, gl.GL_ALWAYS, 0, 0xFF)
+    gl.glStencilOpSeparate(gl.GL_FRONT, gl.GL_KEEP, gl.GL_KEEP, gl.GL_INCR)
+    gl.glStencilOpSeparate(gl.GL_BACK, gl.GL_KEEP, gl.GL_KEEP, gl.GL_DECR_WRAP)
+    gl.glStencilMaskSeparate(gl.GL_BACK, 0x0F)
+    gl.glColorMask(False, False, False, False)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for k in range(6):
+        x = 8 + 20 * k
+        if k % 2:  # clockwise: back facing
+            gl.glVertex2f(x, 10)
+            gl.glVertex2f(x + 10, 60)
+            gl.glVertex2f(x + 30, 10)
+        else:
+            gl.glVertex2f(x, 10)
+            gl.glVertex2f(x + 30, 10)
+            gl.glVertex2f(x + 10, 60)
+    gl.glEnd()
+    gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for k in range(3):
+        x = 10 + 40 * k
+        gl.glVertex2f(x, 70)
+        gl.glVertex2f(x + 10, 120)
+        gl.glVertex2f(x + 30, 70)
+    gl.glEnd()
+    gl.glPolygonMode(gl.GL_BACK, gl.GL_POINT)
+    gl.glPointSize(3.0)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for x, y in ((20, 100), (30, 124), (50, 100)):
+        gl.glVertex2f(x + 50, y)
+    gl.glEnd()
+    gl.glPolygonMode(gl.GL_BACK, gl.GL_FILL)
+    gl.glColorMask(True, True, True, True)
+    gl.glStencilMaskSeparate(gl.GL_BACK, 0xFF)
+    _show_stencil(gl, (3, 4, 5, 6, 15, 14, 13, 12, 11, 0))
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFuncSeparate(gl.GL_FRONT, gl.GL_LESS, 4, 0xFF)  # front faces where 4 < index
+    gl.glStencilFuncSeparate(gl.GL_BACK, gl.GL_GREATER, 4, 0xFF)  # back faces where 4 > index
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+    gl.glColor3f(0.0, 0.0, 0.5)
+    gl.glRectf(0, 0, 128, 64)  # counter-clockwise: front
+    gl.glColor3f(0.5, 0.0, 0.0)
+    gl.glRectf(128, 0, 0, 64)  # clockwise: back
+
+
+@pixel_scene()
+def stencil_pixel_rectangles(gl: GLModule) -> None:
+    """glDrawPixels and glBitmap fragments go through the stencil test (front facing) and its
+    operations: an image drawn where a diamond marked the buffer, bitmaps that increment it."""
+    _clear_all(gl)
+    ortho(gl)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glColorMask(False, False, False, False)
+    gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+    _diamond(gl, 64, 64, 40)
+    gl.glColorMask(True, True, True, True)
+    gl.glStencilFuncSeparate(gl.GL_FRONT, gl.GL_EQUAL, 1, 0xFF)
+    gl.glStencilFuncSeparate(gl.GL_BACK, gl.GL_NEVER, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_INCR)
+    rows, columns = np.indices((96, 96))
+    image = np.stack([rows * 2, columns * 2, np.full((96, 96), 128)], axis=-1).astype(np.uint8)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glRasterPos2i(16, 16)
+    gl.glDrawPixels(96, 96, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glStencilFuncSeparate(gl.GL_FRONT, gl.GL_ALWAYS, 0, 0xFF)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    glyph = bytes([0xFF, 0x81, 0x81, 0x81, 0x81, 0x81, 0x81, 0xFF])
+    for k in range(6):
+        gl.glRasterPos2i(40 + 6 * k, 40 + 6 * k)
+        gl.glBitmap(8, 8, 0.0, 0.0, 0.0, 0.0, glyph)
+    _show_stencil(gl, (2, 3))

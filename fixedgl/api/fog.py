@@ -1,6 +1,6 @@
 """glFog{f,i}[v]: the fog parameters (GL 2.1 section 3.10), kept, validated and queryable.
 
-Fog is state only for now: the rasterizer does not apply it yet. As in Mesa, the scalar forms
+The rasterizer applies fog (:mod:`fixedgl.raster.stages.fog`). As in Mesa, the scalar forms
 read the parameter as the first of four (the others zero), glFogiv converts GL_FOG_COLOR with GL's
 signed-integer mapping, and every other integer (glFogi's color too) is converted as a plain number.
 """

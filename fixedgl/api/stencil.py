@@ -2,7 +2,7 @@
 glStencil{Func,Op,Mask}Separate: the stencil state (GL 2.1 sections 4.1.5 and 4.2.3) of the
 context's 8-bit stencil buffer (or of none: ``Context(stencil=False)``).
 
-The stencil test is state only for now (the rasterizer does not apply it yet); glClear clears the
+The rasterizer applies the test (:mod:`fixedgl.raster.stages.stencil`); glClear clears the
 buffer (:func:`fixedgl.api.framebuffer.glClear`) through the front face's write mask. Values are
 kept as Mesa keeps them: the reference and the clear value as given (GLint), the masks as
 GLuint; GL_STENCIL_REF reads back clamped to the buffer's range, the masks as unsigned values

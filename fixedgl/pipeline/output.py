@@ -267,7 +267,9 @@ def _corner(one: Emitted, corners: list[int]) -> Emitted:
 def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, starts_polygon: bool,
                    front_facing: np.ndarray) -> None:
     """One triangle in GL_LINE or GL_POINT mode: its boundary edges c->a, a->b, b->c, or the
-    vertices starting them, in Mesa's order (with the triangle's facing, for the stencil test)."""
+    vertices starting them, in Mesa's order. The filled triangle keeps its facing for the stencil
+    test; its edges and vertices are front facing, as llvmpipe draws them (GL gives them the
+    polygon's facing)."""
     if mode == gl.GL_FILL:
         _emit(ctx, "triangles", one, front_facing)
         return
@@ -276,11 +278,11 @@ def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, sta
     if mode == gl.GL_POINT:
         for corner in (0, 1, 2):
             if edges[corner]:
-                _emit(ctx, "points", _corner(one, [corner]), front_facing)
+                _emit(ctx, "points", _corner(one, [corner]))
         return
     for start in (2, 0, 1):
         if edges[start]:
-            _emit(ctx, "lines", _corner(one, [start, (start + 1) % 3]), front_facing)
+            _emit(ctx, "lines", _corner(one, [start, (start + 1) % 3]))
 
 
 FLOAT32_MAX = float(np.finfo(np.float32).max)
@@ -313,6 +315,6 @@ def _emit(ctx: Context, kind: str, out: Emitted | None, front_facing: np.ndarray
             emit_feedback(ctx, token, vertices, with_count=kind == "triangles")
     elif ctx.render_mode == gl.GL_SELECT:
         note_hit(ctx, out.window[:, :, 2])
-    elif ctx.raster is not None:
+    elif ctx.raster is not None and not ctx.enabled[gl.GL_RASTERIZER_DISCARD]:
         ctx.raster.draw(WindowPrimitives(kind, out.window, out.primary, out.secondary, out.texcoords,
                                          eye=out.eye, front_facing=front_facing))
