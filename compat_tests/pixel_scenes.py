@@ -967,3 +967,7 @@ def textured_pixel_rectangles(gl: GLModule) -> None:
 
 # The fragment stages' scenes (fog, stencil, polygon offset) register here too.
 from compat_tests import pixel_scenes_fragments  # noqa: E402, F401
+
+
+# The GLU tessellator's scenes (the Red Book's tess.c and tesswind.c) register here too.
+from compat_tests import pixel_scenes_tess  # noqa: E402, F401

@@ -157,7 +157,8 @@ def summary(calls: list[Any]) -> dict[str, Any]:
         "loops": len(loops),
         "loop_length": round(sum(((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2) ** 0.5
                                  for loop in loops for p, q in zip(loop, loop[1:] + loop[:1])), 2),
-        "loop_area": round(sum(_area(loop[0], p, q) for loop in loops for p, q in zip(loop[1:], loop[2:])), 2),
+        "loop_area": round(sum(_area(loop[0], p, q)
+                               for loop in loops for p, q in zip(loop[1:], loop[2:])), 2),
         "modes": sorted({mode for mode, _ in primitives(calls)}),
     }
 
@@ -273,7 +274,8 @@ def glu_tess_degenerate(gl: GLModule) -> Any:
         "collinear": [[(0, 0, 0), (10, 0, 0), (20, 0, 0), (5, 0, 0)]],
         "same_point": [[(3, 3, 0), (3, 3, 0), (3, 3, 0)]],
         "back_and_forth": [[(0, 0, 0), (10, 10, 0), (20, 20, 0), (10, 10, 0)]],
-        "zero_area_two_contours": [[(0, 0, 0), (10, 0, 0), (10, 10, 0)], [(10, 10, 0), (10, 0, 0), (0, 0, 0)]],
+        "zero_area_two_contours": [[(0, 0, 0), (10, 0, 0), (10, 10, 0)],
+                                   [(10, 10, 0), (10, 0, 0), (0, 0, 0)]],
         "empty_then_square": [[], [(0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]],
         "repeated_vertex": [[(0, 0, 0), (10, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]],
         "bowtie": [[(0, 0, 0), (10, 10, 0), (10, 0, 0), (0, 10, 0)]],
@@ -367,7 +369,8 @@ def glu_tess_errors(gl: GLModule) -> Any:
         glu.gluEndPolygon(tess)
 
     step("old_interface_square_with_hole", lambda: (old_interface(), None)[1])
-    out["old_interface_square_with_hole"] = comparable(summary(out["old_interface_square_with_hole"][0]), False)
+    old = out["old_interface_square_with_hole"][0]
+    out["old_interface_square_with_hole"] = comparable(summary(old), False)
 
     def delete_inside_contour() -> None:
         glu.gluTessBeginPolygon(tess, None)
