@@ -28,15 +28,34 @@ from fractions import Fraction
 from functools import cmp_to_key
 from typing import Any
 
-Point = tuple[Fraction, Fraction]
+Point = tuple[float | Fraction, float | Fraction]  # input floats; intersections are Fractions
 # A new intersection vertex, already appended to the points: (the four vertices of the two crossing
 # edges, libGLU's weights for them, the exact point).
 Combine = Callable[[Sequence[int], Sequence[float], Point], None]
 
 
 def orient(a: Point, b: Point, c: Point) -> int:
-    """The sign of the turn a -> b -> c: 1 counter-clockwise, -1 clockwise, 0 collinear."""
-    d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    """The sign of the turn a -> b -> c: 1 counter-clockwise, -1 clockwise, 0 collinear, exactly.
+
+    Coordinates are floats (the input) or Fractions (intersections). With floats only, the
+    determinant is first computed in floating point and trusted when it is far enough from zero
+    (a bound well above Shewchuk's for orient2d); otherwise it is computed in rationals.
+    """
+    ax, ay = a
+    bx, by = b
+    cx, cy = c
+    if type(ax) is float and type(ay) is float and type(bx) is float and type(by) is float \
+            and type(cx) is float and type(cy) is float:
+        left = (bx - ax) * (cy - ay)
+        right = (by - ay) * (cx - ax)
+        det = left - right
+        bound = 1e-14 * (abs(left) + abs(right))
+        if det > bound:
+            return 1
+        if -det > bound:
+            return -1
+    ax, ay, bx, by, cx, cy = map(Fraction, (ax, ay, bx, by, cx, cy))
+    d = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
     return (d > 0) - (d < 0)
 
 
@@ -99,12 +118,15 @@ class Arrangement:
         for u, v in edges:
             (x0, y0), (x1, y1) = pts[u], pts[v]
             boxes.append((min(x0, x1), max(x0, x1), min(y0, y1), max(y0, y1)))
-        for i in range(len(edges)):
+        by_left = sorted(range(len(edges)), key=lambda k: boxes[k][0])
+        for n, i in enumerate(by_left):
             a, b = edges[i]
             bi = boxes[i]
-            for j in range(i + 1, len(edges)):
+            for j in by_left[n + 1:]:
                 bj = boxes[j]
-                if bi[1] < bj[0] or bj[1] < bi[0] or bi[3] < bj[2] or bj[3] < bi[2]:
+                if bj[0] > bi[1]:
+                    break  # this and every later edge start right of edge i
+                if bi[3] < bj[2] or bj[3] < bi[2]:
                     continue
                 c, d = edges[j]
                 self._intersect(i, a, b, j, c, d, cuts)
@@ -136,7 +158,7 @@ class Arrangement:
     def _crossing(self, a: int, b: int, c: int, d: int) -> int:
         """The vertex where edges a-b and c-d cross, with libGLU's weights (by L1 distance)."""
         pts = self.points
-        (ax, ay), (bx, by), (cx, cy), (dx, dy) = pts[a], pts[b], pts[c], pts[d]
+        ax, ay, bx, by, cx, cy, dx, dy = map(Fraction, (*pts[a], *pts[b], *pts[c], *pts[d]))
         denom = (bx - ax) * (dy - cy) - (by - ay) * (dx - cx)
         t = ((cx - ax) * (dy - cy) - (cy - ay) * (dx - cx)) / denom
         p = (ax + t * (bx - ax), ay + t * (by - ay))
@@ -253,8 +275,8 @@ def _by_angle(origin: Point, pts: list[Point]) -> Callable[[int, int], int]:
     """Compare directions from ``origin`` counter-clockwise, starting at the positive s axis."""
 
     def half(k: int) -> int:
-        dx, dy = pts[k][0] - origin[0], pts[k][1] - origin[1]
-        return 0 if dy > 0 or (dy == 0 and dx > 0) else 1
+        (x, y), (ox, oy) = pts[k], origin
+        return 0 if y > oy or (y == oy and x > ox) else 1
 
     def compare(i: int, j: int) -> int:
         hi, hj = half(i), half(j)
@@ -267,9 +289,10 @@ def _by_angle(origin: Point, pts: list[Point]) -> Callable[[int, int], int]:
 
 def _area2(ring: Sequence[Point]) -> Fraction:
     """Twice the signed area of a closed ring (positive counter-clockwise)."""
+    exact = [(Fraction(x), Fraction(y)) for x, y in ring]
     total = Fraction(0)
-    for k, (x0, y0) in enumerate(ring):
-        x1, y1 = ring[(k + 1) % len(ring)]
+    for k, (x0, y0) in enumerate(exact):
+        x1, y1 = exact[(k + 1) % len(exact)]
         total += x0 * y1 - x1 * y0
     return total
 
@@ -398,26 +421,25 @@ def _bridge(pts: list[Point], ring: list[int], hole: list[int], others: list[lis
 def _clip_ears(pts: list[Point], ring: list[int]) -> list[tuple[int, int, int]]:
     triangles: list[tuple[int, int, int]] = []
     ring = list(ring)
+    k = misses = 0
     while len(ring) > 3:
         n = len(ring)
-        clipped = False
-        for k in range(n):
-            a, b, c = ring[k - 1], ring[k], ring[(k + 1) % n]
-            pa, pb, pc = pts[a], pts[b], pts[c]
-            turn = orient(pa, pb, pc)
-            if turn == 0:
-                del ring[k]  # a straight corner or a spike: dropping it leaves the region unchanged
-                clipped = True
-                break
-            if turn < 0 or not _is_ear(pts, ring, k):
-                continue
-            triangles.append((a, b, c))
+        k %= n
+        a, b, c = ring[k - 1], ring[k], ring[(k + 1) % n]
+        turn = orient(pts[a], pts[b], pts[c])
+        if turn == 0 or (turn > 0 and _is_ear(pts, ring, k)):
+            if turn > 0:
+                triangles.append((a, b, c))
+            # (A straight corner or a spike is dropped: the region stays the same.)
             del ring[k]
-            clipped = True
-            break
-        if not clipped:
-            # No clean ear (rounding-free arithmetic makes this rare: touching loops); clip the first
-            # convex corner so that the loop always terminates.
+            k = max(k - 1, 0)
+            misses = 0
+            continue
+        k += 1
+        misses += 1
+        if misses > n:
+            # No clean ear: touching loops can leave none. Clip the first convex corner so that
+            # the loop ends.
             for k in range(n):
                 a, b, c = ring[k - 1], ring[k], ring[(k + 1) % n]
                 if orient(pts[a], pts[b], pts[c]) > 0:
@@ -426,38 +448,44 @@ def _clip_ears(pts: list[Point], ring: list[int]) -> list[tuple[int, int, int]]:
                     break
             else:
                 return triangles
+            k = misses = 0
     if len(ring) == 3 and orient(*(pts[v] for v in ring)) > 0:
         triangles.append((ring[0], ring[1], ring[2]))
     return triangles
 
 
 def _is_ear(pts: list[Point], ring: list[int], k: int) -> bool:
+    """Whether the convex corner ``ring[k]`` can be cut off: no other vertex in the triangle, and
+    the new diagonal crosses no edge (both needed once loops touch or are bridged)."""
     n = len(ring)
     a, b, c = ring[k - 1], ring[k], ring[(k + 1) % n]
     pa, pb, pc = pts[a], pts[b], pts[c]
+    low_x, high_x = min(pa[0], pb[0], pc[0]), max(pa[0], pb[0], pc[0])
+    low_y, high_y = min(pa[1], pb[1], pc[1]), max(pa[1], pb[1], pc[1])
     corners = {pa, pb, pc}
     for v in ring:
         pv = pts[v]
-        if pv in corners:
+        if pv[0] < low_x or pv[0] > high_x or pv[1] < low_y or pv[1] > high_y or pv in corners:
             continue
         if orient(pa, pb, pv) >= 0 and orient(pb, pc, pv) >= 0 and orient(pc, pa, pv) >= 0:
             return False
+    low_x, high_x = min(pa[0], pc[0]), max(pa[0], pc[0])
+    low_y, high_y = min(pa[1], pc[1]), max(pa[1], pc[1])
     for m in range(n):
         p, q = pts[ring[m]], pts[ring[(m + 1) % n]]
+        if max(p[0], q[0]) < low_x or min(p[0], q[0]) > high_x or max(p[1], q[1]) < low_y \
+                or min(p[1], q[1]) > high_y:
+            continue
         if _segments_cross(pa, pc, p, q):
             return False
     return True
-
-
-def as_fraction(s: float, t: float) -> Point:
-    return (Fraction(s), Fraction(t))
 
 
 def make_region(points: list[tuple[float, float]], contours: list[list[int]], rule: str,
                 combine: Combine) -> tuple[Region, list[Point]]:
     """Edges of ``contours`` (vertex indices into ``points``) -> the region and the exact points
     (including the intersection vertices, whose indices ``combine`` returned)."""
-    exact: list[Any] = [as_fraction(s, t) for s, t in points]
+    exact: list[Any] = [(float(s), float(t)) for s, t in points]
     arrangement = Arrangement(exact, combine)
     edges = [(c[k], c[(k + 1) % len(c)]) for c in contours if len(c) > 1 for k in range(len(c))]
     return arrangement.region(edges, rule), exact
