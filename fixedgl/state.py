@@ -165,8 +165,13 @@ CAPABILITIES: dict[int, bool] = {
             "TEXTURE_COORD_3", "TEXTURE_COORD_4")),
         *(gl.GL_LIGHT0 + i for i in range(MAX_LIGHTS)),
         *(gl.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES)),
+        gl.GL_RASTERIZER_DISCARD,
     )
 } | {gl.GL_DITHER: True, gl.GL_MULTISAMPLE: True}
+# GL 3.0's enable, which Mesa's compatibility contexts accept: primitives go through the vertex
+# pipeline (and into feedback or selection) but nothing reaches the framebuffer, nor do glClear,
+# glAccum and the pixel rectangles. No glPushAttrib bit saves it (Mesa 22.3 does not).
+UNSAVED_CAPABILITIES = frozenset({gl.GL_RASTERIZER_DISCARD})
 
 LIGHTING_CAPABILITIES = frozenset(
     {gl.GL_LIGHTING, gl.GL_COLOR_MATERIAL, *(gl.GL_LIGHT0 + i for i in range(MAX_LIGHTS))}

@@ -16,6 +16,7 @@ MODULES = (
     "compat_tests.scenes.feedback",
     "compat_tests.scenes.selection",
     "compat_tests.scenes.fragment_state",
+    "compat_tests.scenes.fragment_ops",
     "compat_tests.scenes.evaluators",
     "compat_tests.scenes.texture_state",
     "compat_tests.scenes.arrays_state",

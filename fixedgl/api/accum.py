@@ -39,7 +39,8 @@ def glAccum(ctx: Context, op: int, value: float) -> None:
         raise invalid_operation("glAccum: the context has no accumulation buffer")
     value = convert.as_gl_float(convert.scalar("glAccum", value))
     raster = ctx.raster
-    if ctx.render_mode != gl.GL_RENDER or not isinstance(raster, Rasterizer):
+    if (ctx.render_mode != gl.GL_RENDER or not isinstance(raster, Rasterizer)
+            or ctx.enabled[gl.GL_RASTERIZER_DISCARD]):
         return
     raster.framebuffer.accum(convert.named(op, ACCUM_OPS), value, raster.region(),
                              ctx.color_buffer.color_mask, read_color=ctx.read_buffer != gl.GL_NONE,

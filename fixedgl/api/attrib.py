@@ -25,6 +25,7 @@ from fixedgl.state import (
     MAX_TEXTURE_UNITS,
     POLYGON_CAPABILITIES,
     TRANSFORM_CAPABILITIES,
+    UNSAVED_CAPABILITIES,
     LightingState,
 )
 
@@ -46,8 +47,10 @@ class AttribGroup:
 
 
 def _enables(caps: frozenset[int] | None) -> tuple[Callable[[Context], Any], Callable[[Context, Any], None]]:
+    """Save and restore the enables ``caps`` (None: every one GL_ENABLE_BIT saves)."""
     def save(ctx: Context) -> dict[int, bool]:
-        return {cap: on for cap, on in ctx.enabled.items() if caps is None or cap in caps}
+        return {cap: on for cap, on in ctx.enabled.items()
+                if (cap in caps if caps is not None else cap not in UNSAVED_CAPABILITIES)}
 
     def restore(ctx: Context, saved: dict[int, bool]) -> None:
         was_tracking = ctx.enabled[gl.GL_COLOR_MATERIAL]

@@ -101,8 +101,9 @@ def glClear(ctx: Context, mask: int) -> None:
     if bits & ~CLEARABLE:
         raise invalid_value(f"glClear: {bits:#x} has bits that name no buffer")
     raster = ctx.raster
-    if ctx.render_mode != gl.GL_RENDER or not isinstance(raster, Rasterizer):
-        return  # as in Mesa, feedback and selection clear nothing
+    if (ctx.render_mode != gl.GL_RENDER or not isinstance(raster, Rasterizer)
+            or ctx.enabled[gl.GL_RASTERIZER_DISCARD]):
+        return  # as in Mesa, feedback, selection and rasterizer discard clear nothing
     region = raster.region()
     framebuffer = raster.framebuffer
     if bits & gl.GL_COLOR_BUFFER_BIT and ctx.color_buffer.draw_buffer != gl.GL_NONE:

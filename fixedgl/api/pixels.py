@@ -252,8 +252,8 @@ def glBitmap(ctx: Context, width: int, height: int, xorig: float, yorig: float, 
                                   for v in (xorig, yorig, xmove, ymove))
     _check_size(call, width, height)
     raster = ctx.raster_position
-    if not raster.valid:
-        return
+    if not raster.valid or ctx.enabled[gl.GL_RASTERIZER_DISCARD]:
+        return  # discarded: no feedback token, and the raster position stays (Mesa)
     if ctx.render_mode == gl.GL_RENDER and width and height and bitmap is not None:
         bits = _groups(call, bitmap, width, height, gl.GL_COLOR_INDEX, gl.GL_BITMAP, ctx)[..., 0]
         x, y = (int(np.floor(p + BITMAP_EPSILON - o)) for p, o in zip(raster.position[:2], (xorig, yorig)))
@@ -292,8 +292,8 @@ def glDrawPixels(ctx: Context, width: int, height: int, format: int, type: int, 
     width, height = convert.integer(call, width), convert.integer(call, height)
     _check_size(call, width, height)
     _check_format_type(call, format, type)
-    if not ctx.raster_position.valid:
-        return
+    if not ctx.raster_position.valid or ctx.enabled[gl.GL_RASTERIZER_DISCARD]:
+        return  # discarded: no feedback token either (Mesa)
     if ctx.render_mode == gl.GL_FEEDBACK:
         _feedback(ctx, gl.GL_DRAW_PIXEL_TOKEN)
         return
@@ -312,8 +312,8 @@ def glCopyPixels(ctx: Context, x: int, y: int, width: int, height: int, type: in
     _check_size(call, width, height)
     if type not in COPY_TYPES:
         raise invalid_enum(f"{call}: {type!r} is not GL_COLOR, GL_DEPTH or GL_STENCIL")
-    if not ctx.raster_position.valid or width == 0 or height == 0:
-        return
+    if not ctx.raster_position.valid or width == 0 or height == 0 or ctx.enabled[gl.GL_RASTERIZER_DISCARD]:
+        return  # discarded: no feedback token either (Mesa)
     if ctx.render_mode == gl.GL_FEEDBACK:
         _feedback(ctx, gl.GL_COPY_PIXEL_TOKEN)
         return
