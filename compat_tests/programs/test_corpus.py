@@ -40,6 +40,7 @@ FRAME_XFAILS = {
     "texture3d": "3D textures (GL_TEXTURE_3D) are not drawn yet",
     "cubemap": "cube map textures (GL_TEXTURE_CUBE_MAP) are not drawn yet",
     "fogcoord": "per-vertex fog coordinates (glFogCoord in glBegin/glEnd) are not drawn, the current one is",
+    "tess": "the smooth star's triangles differ from libGLU's tessellation (shading off by up to 11/255)",
     "pointp": "point size attenuation (GL_POINT_DISTANCE_ATTENUATION) and GL_POINT_SMOOTH are not drawn yet",
     "colormat": "glEnable(GL_COLOR_MATERIAL) copies the current color (Mesa waits for a color change)",
     # Each jittered pass alone matches Mesa. Mesa's GLX window buffer is sRGB, and glAccum converts it:
