@@ -11,6 +11,7 @@ from compat_tests.pixel_scenes import (
     checkerboard,
     clear,
     flat_quad,
+    glu_of,
     light_setup,
     material,
     ortho,
@@ -278,7 +279,7 @@ def stencil_depth_fail_and_reflection(gl: GLModule) -> None:
     perspective(gl, 45.0, 1.0, 1.0, 30.0)
     gl.glTranslatef(0.0, -0.8, -6.0)
     gl.glRotatef(25.0, 1.0, 0.0, 0.0)
-    glu = __import__("compat_tests.pixel_scenes", fromlist=["glu_of"]).glu_of(gl)
+    glu = glu_of(gl)
     quadric = glu.gluNewQuadric()
     gl.glEnable(gl.GL_DEPTH_TEST)
 
@@ -417,3 +418,56 @@ def stencil_pixel_rectangles(gl: GLModule) -> None:
         gl.glRasterPos2i(40 + 6 * k, 40 + 6 * k)
         gl.glBitmap(8, 8, 0.0, 0.0, 0.0, 0.0, glyph)
     _show_stencil(gl, (2, 3))
+
+
+# --- polygon offset ------------------------------------------------------------------------------
+
+@pixel_scene()
+def polygon_offset_outlines(gl: GLModule) -> None:
+    """The Red Book's polyoff: a lit sphere filled with GL_POLYGON_OFFSET_FILL pushed back, its
+    wireframe (GL_LINE mode) drawn over it without z-fighting; beside it, a tilted quad's outline
+    drawn with GL_POLYGON_OFFSET_LINE pulled forward, and its vertices with GL_POLYGON_OFFSET_POINT."""
+    clear(gl, (0.0, 0.0, 0.0, 1.0))
+    perspective(gl, 40.0, 1.0, 1.0, 20.0)
+    glu = glu_of(gl)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glTranslatef(-0.9, 0.0, -6.0)
+    gl.glRotatef(30.0, 1.0, 0.0, 0.0)
+    quadric = glu.gluNewQuadric()
+    light_setup(gl)
+    material(gl, (0.8, 0.3, 0.2, 1.0))
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glPolygonOffset(1.0, 1.0)
+    glu.gluSphere(quadric, 1.0, 16, 10)
+    gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glColor3f(1.0, 1.0, 1.0)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    glu.gluSphere(quadric, 1.0, 16, 10)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+    glu.gluDeleteQuadric(quadric)
+    gl.glLoadIdentity()
+    gl.glTranslatef(1.3, 0.0, -6.0)
+    gl.glRotatef(60.0, 0.0, 1.0, 0.0)
+    corners = ((-0.6, -1.0, 0.0), (0.6, -1.0, 0.0), (0.6, 1.0, 0.0), (-0.6, 1.0, 0.0))
+
+    def quad() -> None:
+        gl.glBegin(gl.GL_QUADS)
+        for corner in corners:
+            gl.glVertex3f(*corner)
+        gl.glEnd()
+
+    gl.glColor3f(0.2, 0.4, 0.8)
+    quad()
+    gl.glPolygonOffset(-1.0, -2.0)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_LINE)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    quad()
+    gl.glDisable(gl.GL_POLYGON_OFFSET_LINE)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_POINT)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+    gl.glPointSize(5.0)
+    gl.glColor3f(1.0, 0.2, 1.0)
+    quad()
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)

@@ -34,7 +34,6 @@ FRAME_XFAILS = {
     "lines": "line stipple (GL_LINE_STIPPLE) is not drawn yet",
     "model": "line stipple (GL_LINE_STIPPLE) is not drawn yet",
     "polys": "polygon stipple (GL_POLYGON_STIPPLE) is not drawn yet",
-    "polyoff": "polygon offset (GL_POLYGON_OFFSET_FILL) is not drawn yet",
     "lesson22": "texture unit 1 (multitexture) is not drawn yet",
     "multitex": "texture unit 1 (multitexture) is not drawn yet",
     "texture3d": "3D textures (GL_TEXTURE_3D) are not drawn yet",

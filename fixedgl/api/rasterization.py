@@ -1,9 +1,9 @@
 """Rasterization state: glPolygonOffset, glLineStipple, glPolygonStipple / glGetPolygonStipple and
 glPointParameter{f,i}[v] (GL 2.1 sections 3.4-3.5 and 3.6.4).
 
-All of it is state only for now (kept, validated, queryable, saved by GL_POLYGON_BIT,
-GL_LINE_BIT, GL_POLYGON_STIPPLE_BIT and GL_POINT_BIT): the rasterizers do not yet offset
-polygons, stipple lines or polygons, or attenuate points.
+All of it is kept, validated, queryable, saved by GL_POLYGON_BIT, GL_LINE_BIT,
+GL_POLYGON_STIPPLE_BIT and GL_POINT_BIT. Polygon offset is drawn (:mod:`fixedgl.raster.offset`);
+the rest is state only: the rasterizers do not yet stipple lines or polygons, or attenuate points.
 
 The polygon stipple is a 32 x 32 bitmap read as glDrawPixels reads GL_COLOR_INDEX / GL_BITMAP data:
 through the unpack modes (alignment, row length, skipped rows and pixels) when glPolygonStipple

@@ -125,9 +125,7 @@ class WindowPrimitives:
     ``window`` holds x, y, z in window coordinates and the clip w (for perspective-correct
     interpolation); colors are the ones selected for each primitive (facing, flat shading).
     ``eye``: the vertices' eye coordinates (M, k, 4), given when fog needs them; ``front_facing``:
-    (M,) whether each primitive is front facing (None: all are, as points and lines are);
-    ``offset``: the polygon depth offset of each primitive (M,) in window z, for the edges and
-    vertices of unfilled polygons (None: none, or the rasterizer computes it for filled ones).
+    (M,) whether each primitive is front facing (None: all are, as points and lines are).
     """
 
     kind: str  # "points", "lines" or "triangles"
@@ -137,7 +135,6 @@ class WindowPrimitives:
     texcoords: np.ndarray
     eye: np.ndarray | None = None
     front_facing: np.ndarray | None = None
-    offset: np.ndarray | None = None
 
 
 class RasterSink(Protocol):

@@ -31,6 +31,7 @@ from fixedgl.pipeline.vertices import (
     process_vertices,
     window_coordinates,
 )
+from fixedgl.raster import offset
 
 
 @dataclass
@@ -275,6 +276,12 @@ def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, sta
         return
     if starts_polygon and mode == gl.GL_LINE:
         ctx.feedback.line_reset_pending = True  # consumed by the next line record, wherever it is
+    polygon_offset = offset.snapshot(ctx, mode) if ctx.render_mode == gl.GL_RENDER else None
+    if polygon_offset is not None:  # on the vertices, before they become lines or points
+        one = one.select(slice(None))
+        one.window = one.window.copy()
+        moved = offset.depth_offsets(polygon_offset, one.window)[:, None]
+        one.window[..., 2] = offset.offset_z(one.window[..., 2], moved)
     if mode == gl.GL_POINT:
         for corner in (0, 1, 2):
             if edges[corner]:

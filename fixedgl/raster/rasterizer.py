@@ -12,8 +12,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from fixedgl import constants as gl
 from fixedgl.pipeline.batch import WindowPrimitives
-from fixedgl.raster import lines, points, stages, triangles
+from fixedgl.raster import lines, offset, points, stages, triangles
 from fixedgl.raster.framebuffer import Framebuffer, Rect
 from fixedgl.raster.stages import scissor
 
@@ -46,6 +47,11 @@ class Rasterizer:
         if primitives.kind == "triangles":
             derivatives = state.texturing is not None and state.texturing.derivatives
             chunks = triangles.rasterize(primitives.window, region, self.framebuffer.height, derivatives)
+            polygon_offset = offset.snapshot(ctx, gl.GL_FILL)
+            if polygon_offset is not None:
+                offsets = offset.depth_offsets(polygon_offset, primitives.window)
+                for fragments in chunks:
+                    fragments.z = offset.offset_z(fragments.z, offsets[fragments.prim])
         elif primitives.kind == "lines":
             chunks = [lines.rasterize(primitives.window, ctx.line.width, region, self.framebuffer.height)]
         else:
