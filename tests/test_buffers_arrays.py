@@ -234,3 +234,35 @@ def test_buffer_data_through_ctypes_pointers_reads_size_bytes_at_the_address():
     assert out.tolist() == [0, 1, 7, 8]
     with pytest.raises(TypeError):
         gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 0, 4, ctypes.c_void_p(None))  # a null pointer
+
+
+def test_multi_draw_elements_takes_an_array_of_index_pointers():
+    """The C form PyOpenGL passes: indices is an array of addresses (numpy uintp, c_void_p)."""
+    fixedgl.make_current(fixedgl.Context(8, 8))
+    vertices = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]], np.float32)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, vertices)
+    first, second = np.array([0, 1, 2], np.uint8), np.array([2, 3], np.uint8)
+
+    def points(indices) -> np.ndarray:
+        return _feedback_points(lambda: gl.glMultiDrawElements(gl.GL_POINTS, np.array([3, 2], np.int32),
+                                                               gl.GL_UNSIGNED_BYTE, indices, 2))
+
+    expected = points([first, second])
+    assert len(expected) == 5
+    assert np.array_equal(points(np.array([first.ctypes.data, second.ctypes.data], np.uintp)), expected)
+    assert np.array_equal(points((ctypes.c_void_p * 2)(first.ctypes.data, second.ctypes.data)), expected)
+
+
+def test_call_lists_reads_bytes_as_names_of_the_given_type():
+    fixedgl.make_current(fixedgl.Context(8, 8))
+    base = gl.glGenLists(3)
+    for k in range(3):
+        gl.glNewList(base + k, gl.GL_COMPILE)
+        gl.glColor3f(0.25 * (k + 1), 0.0, 0.0)
+        gl.glEndList()
+    gl.glListBase(base - 65)
+    gl.glCallLists(2, gl.GL_BYTE, b"BC")
+    assert np.isclose(gl.glGetFloatv(gl.GL_CURRENT_COLOR)[0], 0.75)
+    gl.glCallLists(1, gl.GL_UNSIGNED_SHORT, np.array([66], np.uint16).tobytes())
+    assert np.isclose(gl.glGetFloatv(gl.GL_CURRENT_COLOR)[0], 0.5)

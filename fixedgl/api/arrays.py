@@ -14,6 +14,7 @@ glArrayElement); vertices do not carry them to the pipeline.
 
 from __future__ import annotations
 
+import ctypes
 from collections.abc import Callable
 from typing import Any
 
@@ -269,7 +270,7 @@ def _indices(ctx: Context, call: str, count: int, type_: int, indices: Any) -> n
             raise TypeError(f"{call}: a buffer is bound to GL_ELEMENT_ARRAY_BUFFER: indices is a byte offset")
         raw = buffer.data[offset:offset + count * dtype.itemsize]
     else:
-        raw = as_bytes(call, indices, dtype)
+        raw = as_bytes(call, indices, dtype, count * dtype.itemsize)
     values = raw[:len(raw) // dtype.itemsize * dtype.itemsize].view(dtype)
     if len(values) < count:
         raise ValueError(f"{call}: {count} indices requested, {len(values)} given")
@@ -326,6 +327,10 @@ def glMultiDrawElements(ctx: Context, mode: int, count: Any, type: int, indices:
     lists = list(indices) if isinstance(indices, (list, tuple)) else [indices[i] for i in range(draws)]
     if len(lists) < draws:
         raise ValueError(f"glMultiDrawElements: {draws} draws need {draws} index arrays")
+    if ctx.buffer_bindings.element_array is None:
+        # An array of pointers, as C passes it (numpy uintp addresses, c_void_p values): each an address.
+        lists = [ctypes.c_void_p(int(p)) if isinstance(p, (int, np.integer)) and not isinstance(p, bool)
+                 else p for p in lists]
     elements = [_indices(ctx, "glMultiDrawElements", int(n), type, lists[i]) for i, n in enumerate(counts)]
     for values in elements:
         _draw(ctx, mode, values)

@@ -114,7 +114,12 @@ def _names(args: tuple[Any, ...]) -> list[int]:
         return [int(v) for v in (data * (256 ** np.arange(group - 1, -1, -1))).sum(axis=1)]
     if type_ not in NAME_DTYPES:
         raise invalid_enum(f"{type_!r} is not a glCallLists name type")
-    values = np.asarray(names).astype(NAME_DTYPES[type_]).reshape(-1)[:n]
+    dtype = np.dtype(NAME_DTYPES[type_])
+    if isinstance(names, (bytes, bytearray, str)):  # raw memory of that type, as C reads it
+        data = names.encode("latin-1") if isinstance(names, str) else bytes(names)
+        values = np.frombuffer(data[: len(data) // dtype.itemsize * dtype.itemsize], dtype=dtype)[:n]
+    else:
+        values = np.asarray(names).astype(dtype).reshape(-1)[:n]
     return [int(v) for v in values]
 
 
