@@ -471,3 +471,25 @@ def polygon_offset_outlines(gl: GLModule) -> None:
     gl.glColor3f(1.0, 0.2, 1.0)
     quad()
     gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+
+
+@pixel_scene()
+def fog_and_pixel_rectangles(gl: GLModule) -> None:
+    """With fog enabled, glDrawPixels and glBitmap fragments are not fogged by Mesa (llvmpipe
+    draws them with its own fragment shaders), though a quad at the same depth is."""
+    clear(gl, (0.0, 0.0, 0.0, 1.0))
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, 128, 0, 128, -10, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    _fog(gl, "GL_LINEAR", start=0.0, end=8.0)
+    gl.glTranslatef(0.0, 0.0, -4.0)
+    flat_quad(gl, 4, 4, 60, 60, (0.9, 0.2, 0.1, 1.0))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glRasterPos2i(68, 4)
+    image = np.full((56, 56, 3), (230, 51, 26), dtype=np.uint8)
+    gl.glDrawPixels(56, 56, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+    gl.glColor3f(0.9, 0.2, 0.1)
+    gl.glRasterPos2i(4, 70)
+    gl.glBitmap(8, 8, 0.0, 0.0, 0.0, 0.0, bytes([0xFF] * 8))
