@@ -4,8 +4,9 @@
 
 The same measurement as ``python -m fixedgl bench --plot DIR/lighting.png --markdown
 DIR/results.md`` (see ``fixedgl/bench/run.py``): fixedgl float32 (fused kernels and numpy plan)
-and float64 against Mesa llvmpipe and softpipe on the three scenes, interleaved; then the vertex
-and light sweeps. Writes DIR/results.md (the table, the warm-up, the sweeps) and
+and float64 against Mesa llvmpipe and softpipe on the three scenes, and fixedgl's glDrawArrays
+with GL_RASTERIZER_DISCARD against llvmpipe's (like for like), interleaved; then the vertex and
+light sweeps. Writes DIR/results.md (the table, the warm-up, the sweeps) and
 DIR/lighting-time-error.png, DIR/lighting-vertices.png, DIR/lighting-lights.png (DIR defaults to
 docs/bench).
 """

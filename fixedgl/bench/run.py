@@ -14,10 +14,17 @@ On the three scenes of :mod:`fixedgl.bench.scenes` (N = 1M vertices by default):
   softpipe interprets the program and is slow, so it is timed on the first
   ``min(N, 100k)`` vertices and its cost given per vertex (ms per 1M vertices, Mvertex/s).
 
+The rows above time fixedgl's lighting alone against Mesa's whole vertex stage. The like-for-like
+table then times the same draw on both sides: fixedgl's own ``glDrawArrays(GL_POINTS, 0, N)`` of
+the client arrays with GL_RASTERIZER_DISCARD (:class:`FixedglDraw`: transform, lighting, clip
+test, nothing rasterized), on every CPU the process may use and pinned to one, against the
+llvmpipe rows' draws, timed in the same rounds.
+
 Protocol. Each fixedgl evaluator is warmed up with one full-size call first (the fused kernels
 compile or load from the disk cache there; the numpy plan is built): that time is reported apart,
-with the fused kernels' compile/load counts. Then R rounds (R = 7 by default), each timing every
-scene on every implementation once, in turn (llvmpipe, fused, fused 1 thread, numpy plan,
+with the fused kernels' compile/load counts (fixedgl's glDrawArrays: a first draw of 8192
+vertices). Then R rounds (R = 7 by default), each timing every scene on every implementation
+once, in turn (llvmpipe, fused, fused 1 thread, numpy plan, glDrawArrays, glDrawArrays 1 thread,
 softpipe), so that Mesa and fixedgl are measured side by side on this shared machine; a row's
 time is its best round. The float64 reference is timed once after its warm-up call. A fixedgl
 result is dropped before the next call, as in a frame loop.
@@ -63,6 +70,11 @@ IMPLEMENTATIONS = {
     "llvmpipe": "Mesa llvmpipe",
     "softpipe": "Mesa softpipe",
 }
+# The like-for-like rows: fixedgl's own glDrawArrays(GL_POINTS) with GL_RASTERIZER_DISCARD, the
+# draw Mesa's rows time (vertex pipeline, clip test, nothing rasterized); on every CPU the process
+# may use, or pinned to one (the fused lighting kernels then run on the calling thread alone).
+DRAW_MODES = {"draw": "fixedgl glDrawArrays", "draw1": "fixedgl glDrawArrays, 1 thread"}
+ONE_THREAD_MODES = ("fused1", "draw1")
 FIXEDGL_MODES = ("fused", "fused1", "numpy", "float64")
 TIMED_MODES = ("fused", "fused1", "numpy")  # timed in every round (float64: once)
 MESA_DRIVERS = ("llvmpipe", "softpipe")
@@ -115,6 +127,12 @@ class Results:
     vertex_sweep: dict[str, dict[int, float]] = field(default_factory=dict)  # impl -> count -> s
     light_sweep: dict[str, dict[int, float]] = field(default_factory=dict)  # impl -> lights -> ms/1M
     sweep_count: int = 0  # vertices of the light sweep
+    draws: dict[tuple[str, str], float] = field(default_factory=dict)  # (scene, DRAW_MODES key) -> s
+
+    def draw_ratio(self, scene: str, mode: str) -> float:
+        """How many times faster than llvmpipe's glDrawArrays fixedgl's is (NaN without llvmpipe)."""
+        reference = self.row(scene, "llvmpipe")
+        return reference.seconds / self.draws[scene, mode] if reference else math.nan
 
     def row(self, scene: str, implementation: str) -> Row | None:
         return next((r for r in self.rows if r.scene == scene and r.implementation == implementation), None)
@@ -131,10 +149,10 @@ def one_thread_available() -> bool:
 
 @contextmanager
 def _threads(mode: str) -> Iterator[None]:
-    """For "fused1": the calling thread pinned to one CPU, so the fused kernels run on it alone
-    (they split a batch over ``len(os.sched_getaffinity(0))`` threads), as Mesa's vertex
+    """For ONE_THREAD_MODES: the calling thread pinned to one CPU, so the fused kernels run on it
+    alone (they split a batch over ``len(os.sched_getaffinity(0))`` threads), as Mesa's vertex
     processing runs on the calling thread only."""
-    if mode != "fused1":
+    if mode not in ONE_THREAD_MODES:
         yield
         return
     cpus = os.sched_getaffinity(0)
@@ -182,6 +200,45 @@ class FixedglScene:
         return best
 
 
+class FixedglDraw:
+    """A fixedgl context set up as Mesa's process is (:mod:`fixedgl.bench.mesa`): its viewport and
+    projection, one scene's state, GL_RASTERIZER_DISCARD on, ``vertices`` and ``normals`` as client
+    arrays; timed by drawing them with glDrawArrays(GL_POINTS), as Mesa's rows are."""
+
+    def __init__(self, setup: Callable[[Any], None], vertices: np.ndarray, normals: np.ndarray) -> None:
+        from fixedgl.bench.mesa import PROJECTION
+        from fixedgl.conformance.worker import SIZE
+
+        self.context, self.count = fixedgl.Context(), len(vertices)
+        fixedgl.make_current(self.context)
+        gl.glViewport(0, 0, SIZE, SIZE)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glOrtho(*PROJECTION)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        setup(gl)
+        gl.glEnable(gl.GL_RASTERIZER_DISCARD)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, vertices)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+
+    def time(self, mode: str, count: int | None = None) -> float:
+        """Seconds of one glDrawArrays of the first ``count`` vertices (all by default) and glFinish."""
+        from fixedgl.lighting.kernels import use_kernels
+
+        use_kernels("fused")
+        fixedgl.make_current(self.context)
+        with _threads(mode):
+            start = time.perf_counter()
+            gl.glDrawArrays(gl.GL_POINTS, 0, self.count if count is None else count)
+            gl.glFinish()
+            seconds = time.perf_counter() - start
+        error = gl.glGetError()
+        if error:
+            raise RuntimeError(f"fixedgl glDrawArrays: glGetError {error:#x}")
+        return seconds
+
+
 def colors(lit: Any) -> dict[str, np.ndarray]:
     """Float64 copies of the colors ``lit`` holds (back colors only under two-sided lighting)."""
     return {name: np.array(getattr(lit, name), dtype=np.float64) for name in OUTPUTS
@@ -227,9 +284,11 @@ def measure(count: int, repeats: int, mesa: dict[str, Any], softpipe_count: int 
     results = Results(count, repeats, softpipe_count, feedback_count, threads=thread_count())
     use_kernels("fused")
     results.fused_kernels = kernels_in_use() == "fused"
-    modes = [mode for mode in TIMED_MODES if mode != "fused1" or one_thread_available()]
+    modes = [mode for mode in TIMED_MODES if mode not in ONE_THREAD_MODES or one_thread_available()]
+    draw_modes = [mode for mode in DRAW_MODES if mode not in ONE_THREAD_MODES or one_thread_available()]
     vertices, normals = geometry(count)
     scenes = {name: FixedglScene(setup) for name, setup in SCENES.items()}
+    draws = {name: FixedglDraw(setup, vertices, normals) for name, setup in SCENES.items()}
     errors: dict[tuple[str, str], np.ndarray] = {}
     timed: dict[tuple[str, str], float] = {}
     compiled, loaded = KERNEL_STATS.compiled, KERNEL_STATS.loaded
@@ -249,6 +308,8 @@ def measure(count: int, repeats: int, mesa: dict[str, Any], softpipe_count: int 
             errors[name, mode] = vertex_error(lit, reference)
             del lit
         del reference
+        for mode in draw_modes:  # the first draw of a state compiles or loads its fused kernel
+            warm[mode] = draws[name].time(mode, min(count, SWEEP_WARM_VERTICES))
     results.kernels = {"compiled": KERNEL_STATS.compiled - compiled, "loaded": KERNEL_STATS.loaded - loaded,
                        "compile_seconds": KERNEL_STATS.compile_seconds - compile_seconds,
                        "load_seconds": KERNEL_STATS.load_seconds - load_seconds}
@@ -283,10 +344,12 @@ def measure(count: int, repeats: int, mesa: dict[str, Any], softpipe_count: int 
         if "llvmpipe" in mesa:
             jobs.append(((name, "llvmpipe"), mesa_job("llvmpipe", name), repeats))
         jobs += [((name, mode), fixedgl_job(name, mode), repeats) for mode in modes]
+        jobs += [((name, mode), lambda d=draws[name], m=mode: d.time(m), repeats) for mode in draw_modes]
         if "softpipe" in mesa:
             jobs.append(((name, "softpipe"), mesa_job("softpipe", name), repeats))
     _progress(f"{repeats} rounds of {len(jobs)} timings ...")
     timed.update(best_of_rounds(jobs, repeats))
+    results.draws = {key: timed.pop(key) for key in list(timed) if key[1] in DRAW_MODES}
     for name in SCENES:
         for implementation in IMPLEMENTATIONS:
             if (name, implementation) in timed:
@@ -393,12 +456,12 @@ def header_lines(results: Results) -> list[str]:
 
 
 def warmup_lines(results: Results) -> list[str]:
-    k = results.kernels
+    k, names = results.kernels, {**IMPLEMENTATIONS, **DRAW_MODES}
     lines = [f"Warm-up, not in the times above (fixedgl: the first full-size call; Mesa: the first draw "
              f"of the timing rounds, {min(results.count, 4096)} vertices, after feedback had set the same "
              "state):"]
     for name, warm in results.warmup.items():
-        parts = [f"{IMPLEMENTATIONS[impl]} {seconds * 1e3:.0f} ms" for impl, seconds in warm.items()]
+        parts = [f"{names[impl]} {seconds * 1e3:.0f} ms" for impl, seconds in warm.items()]
         lines.append(f"  {name}: " + ", ".join(parts))
     lines.append(f"Fused kernels in the warm-up: {k.get('compiled', 0)} compiled "
                  f"({k.get('compile_seconds', 0):.2f} s), {k.get('loaded', 0)} loaded from the disk cache "
@@ -406,14 +469,59 @@ def warmup_lines(results: Results) -> list[str]:
     return lines
 
 
-def format_table(results: Results) -> str:
-    rows = table_rows(results)
-    widths = [max(len(c), *(len(r[i]) for r in rows)) if rows else len(c) for i, c in enumerate(COLUMNS)]
+def draw_columns(results: Results) -> list[str]:
+    columns = ["scene", "Mesa llvmpipe ms"]
+    for mode, name in DRAW_MODES.items():
+        if any(key[1] == mode for key in results.draws):
+            threads = "" if mode in ONE_THREAD_MODES else f", {results.threads} threads"
+            columns += [f"{name}{threads} ms", "vs llvmpipe"]
+    return columns
+
+
+def draw_rows(results: Results) -> list[list[str]]:
+    """Per scene: llvmpipe's glDrawArrays, then each fixedgl draw mode's and its speed ratio."""
+    rows = []
+    for name in SCENES:
+        reference = results.row(name, "llvmpipe")
+        row = [name, _number(reference.seconds * 1e3, 2) if reference else "-"]
+        for mode in DRAW_MODES:
+            if (name, mode) in results.draws:
+                ratio = results.draw_ratio(name, mode)
+                row += [_number(results.draws[name, mode] * 1e3, 2),
+                        "-" if not math.isfinite(ratio) else f"{ratio:.2f}x"]
+        rows.append(row)
+    return rows
+
+
+def draw_heading(results: Results) -> str:
+    return (f"Like for like: glDrawArrays(GL_POINTS, 0, {results.count:,}) of vertex and normal client "
+            "arrays with GL_RASTERIZER_DISCARD, glFinish, on both sides (transform, lighting, clip test; "
+            f"nothing rasterized); best of the same {results.repeats} interleaved rounds (Mesa llvmpipe: "
+            "its rows above). *vs llvmpipe*: above 1, fixedgl's draw is faster.")
+
+
+def _aligned(columns: list[str] | tuple[str, ...], rows: list[list[str]], left: int) -> list[str]:
+    """``columns`` and ``rows`` as plain-text lines, the first ``left`` columns left-aligned."""
+    widths = [max(len(c), *(len(r[i]) for r in rows)) if rows else len(c) for i, c in enumerate(columns)]
 
     def line(values: list[str] | tuple[str, ...]) -> str:
-        return "  ".join(v.ljust(w) if i < 2 else v.rjust(w) for i, (v, w) in enumerate(zip(values, widths)))
+        return "  ".join(v.ljust(w) if i < left else v.rjust(w)
+                         for i, (v, w) in enumerate(zip(values, widths)))
 
-    return "\n".join([*header_lines(results), line(COLUMNS), *map(line, rows), *warmup_lines(results)])
+    return [line(columns), *map(line, rows)]
+
+
+def _markdown_table(columns: list[str] | tuple[str, ...], rows: list[list[str]], left: int) -> list[str]:
+    return ["| " + " | ".join(columns) + " |", "|" + "---|" * left + "---:|" * (len(columns) - left),
+            *("| " + " | ".join(r) + " |" for r in rows)]
+
+
+def format_table(results: Results) -> str:
+    lines = [*header_lines(results), *_aligned(COLUMNS, table_rows(results), 2), *warmup_lines(results)]
+    if results.draws:
+        lines += ["", draw_heading(results).replace("*", ""),
+                  *_aligned(draw_columns(results), draw_rows(results), 1)]
+    return "\n".join(lines)
 
 
 def sweep_lines(results: Results) -> list[str]:
@@ -442,9 +550,7 @@ def markdown(results: Results, plots: list[Path] | None = None, command: str = "
              f"Generated by `{command or 'python -m fixedgl bench'}` on {time.strftime('%Y-%m-%d')} "
              f"({platform.machine()}, {os.cpu_count()} cores, shared; Python {platform.python_version()}, "
              f"NumPy {np.__version__}). Only ratios measured in the same run mean something here.", "",
-             *(f"{line}  " for line in header_lines(results)), "",
-             "| " + " | ".join(COLUMNS) + " |", "|---|---|" + "---:|" * (len(COLUMNS) - 2)]
-    lines += ["| " + " | ".join(r) + " |" for r in rows]
+             *(f"{line}  " for line in header_lines(results)), "", *_markdown_table(COLUMNS, rows, 2)]
     lines += ["", "*vs llvmpipe*: llvmpipe's time per vertex divided by the row's (above 1: faster than "
               "llvmpipe). *worst/mean err*: per vertex the largest RGBA difference from the float64 "
               "reference, for fixedgl over every vertex and every color (front and back), for Mesa over "
@@ -457,6 +563,9 @@ def markdown(results: Results, plots: list[Path] | None = None, command: str = "
               "rather than on softpipe's interpreter. The 1-thread rows pin the calling thread to one CPU "
               "(the fused kernels then run on it alone), as Mesa's vertex processing uses the calling "
               "thread only.", ""]
+    if results.draws:
+        lines += [draw_heading(results), "",
+                  *_markdown_table(draw_columns(results), draw_rows(results), 1), ""]
     warmup = warmup_lines(results)
     lines += [warmup[0], "", *(f"- {line.strip()}" for line in warmup[1:-1]), "", warmup[-1]]
     lines += sweep_lines(results)
