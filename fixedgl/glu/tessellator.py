@@ -160,8 +160,8 @@ class GLUtesselator:
         if cached and not flag_boundary and self._render_single(contours[0] if contours else []):
             return
         vertices = [v for c in contours for v in c]
-        if not vertices:
-            return
+        if not vertices or any(math.isnan(c) for v in vertices for c in v.coords):
+            return  # nothing to draw, or no place to draw it (libGLU's result with NaN is undefined)
         s_unit, t_unit = _projection(self.normal, [v.coords for v in vertices], contours)
         fatal = False
 
@@ -471,10 +471,10 @@ def gluEndPolygon(tess: Any) -> None:
     gluTessEndPolygon(tess)
 
 
-GLUtessellator = GLUtesselator
+GLUtesselatorObj = GLUtesselator  # PyOpenGL's other name for it
 
 __all__ = [
-    "GLUtesselator", "GLUtessellator", "gluBeginPolygon", "gluDeleteTess", "gluEndPolygon",
+    "GLUtesselator", "GLUtesselatorObj", "gluBeginPolygon", "gluDeleteTess", "gluEndPolygon",
     "gluGetTessProperty", "gluNewTess", "gluNextContour", "gluTessBeginContour", "gluTessBeginPolygon",
     "gluTessCallback", "gluTessEndContour", "gluTessEndPolygon", "gluTessNormal", "gluTessProperty",
     "gluTessVertex",
