@@ -142,6 +142,88 @@ def test_object_space_lighting_under_a_rigid_modelview() -> None:
     assert worst(lit, fixedgl.light(vertices, normals, precision="float64")) < TOLERANCE
 
 
+def test_directional_spot_lights_are_lit_in_eye_space() -> None:
+    """A spot's cone is measured from the unit eye-space VP: object space does not keep it (a
+    directional spot under a rotation and a scale was lit by a wrong cone there)."""
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (0.5, 0, -0.8))
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 60)
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, 3)
+    gl.glRotatef(30, 0, 1, 0)
+    gl.glScalef(0.5, 0.5, 0.5)
+    vertices, normals = geometry(5000, seed=10)
+    lit = light_fused(vertices, normals)
+    key = next(k for k in fused._KERNELS if k.lighting == fixedgl.state_key(fixedgl.current_context()))
+    assert not key.object_space
+    assert worst(lit, fixedgl.light(vertices, normals, precision="float64")) < TOLERANCE
+
+
+# --- a factor beyond the cap times one below its reciprocal -------------------------------------
+
+def test_log2_power_and_scaled_exp2_match_float64() -> None:
+    """The kernels' factor products without GL_NORMALIZE: ``scaled_exp2_wide(m, log2_power_wide(b,
+    e) + t)`` is ``m b^e 2^t`` where the power alone overflows float32 (or the cap) and ``2^t``
+    underflows; 0 below 2^-50, capped at CONTRIBUTION_LIMIT above it."""
+    from numba import njit
+
+    from fixedgl.lighting.simd_math import POWER_CONSTANTS, log2_power_wide, power_constants, scaled_exp2_wide
+
+    @njit
+    def products(bases, exponent, mantissas, shifts, out, constants):
+        k = power_constants(constants)
+        for i in range(bases.shape[0]):
+            log2 = log2_power_wide(bases[i], bases[i] - np.float32(1), exponent, k)
+            out[i] = scaled_exp2_wide(mantissas[i], log2 + shifts[i], k)
+
+    rng = np.random.default_rng(11)
+    count = 100_000
+    bases = rng.uniform(0, 40, count).astype(np.float32)
+    mantissas = rng.uniform(0.25, 1, count).astype(np.float32)
+    shifts = np.floor(rng.uniform(-700, 0, count))
+    out = np.empty(count, np.float32)
+    for exponent in (0.0, 1.0, 37.5, 128.0):
+        products(bases, np.float32(exponent), mantissas, shifts, out, POWER_CONSTANTS)
+        log2_exact = exponent * np.log2(bases.astype(np.float64)) + shifts + np.log2(mantissas)
+        exact = np.minimum(np.exp2(log2_exact), 1e18)
+        middle = (log2_exact > -45) & (log2_exact < 59)
+        assert middle.sum() > 1000 or exponent < 2
+        # float32 keeps the log2's fraction: (1/2 ulp) * 128 * ln 2 ~ 3e-6 relative
+        assert np.all(np.abs(out[middle] / exact[middle] - 1) < 1e-5), exponent
+        assert np.all(out[log2_exact > 62] == np.float32(1e18))
+        assert np.all(out[log2_exact < -52] == 0)
+    products(np.zeros(2, np.float32), np.float32(0.0), np.ones(2, np.float32), np.array([0.0, -3.0]), out[:2],
+             POWER_CONSTANTS)
+    assert out[0] == 1.0 and out[1] == 0.125  # 0^0 = 1
+
+
+def test_huge_powers_times_tiny_spots_stay_in_the_kernel() -> None:
+    """Unnormalized normals of length 2.2 (shininess 96, (n . h)^96 up to 1e33) under a steep
+    spot: the products are finite, the kernel computes them (no vertex flagged) and matches."""
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1, 1, 1, 1))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (0.8285, 0, -0.56))
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 79.7)
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, 128)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (1, 0.5, 0.25, 1))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 96)
+    gl.glScalef(0.45, 0.45, 0.45)
+    rng = np.random.default_rng(12)
+    tilt = rng.uniform(0, 0.4, 5000)
+    normals = np.column_stack([np.sin(tilt), np.zeros_like(tilt), np.cos(tilt)])
+    vertices = rng.uniform(-1, 1, (5000, 3))
+    flagged = fused.KERNEL_STATS.flagged_vertices
+    lit = light_fused(vertices, normals)
+    assert fused.KERNEL_STATS.flagged_vertices == flagged
+    reference = fixedgl.light(vertices, normals, precision="float64")
+    inside = (reference.primary[:, 0] > 0.01) & (reference.primary[:, 0] < 1)
+    assert inside.mean() > 0.2 and (reference.primary[:, 0] == 1).any()
+    assert worst(lit, reference) < TOLERANCE
+
+
 # --- degenerate inputs: flagged and relit by the reference ------------------------------------
 
 def test_degenerate_vertices_are_relit_exactly() -> None:

@@ -254,3 +254,96 @@ def test_color_material_tracks_current_color_in_state():
     np.testing.assert_allclose(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR), (0.5, 0.6, 0.7, 1))
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1, 1, 1, 1))
     np.testing.assert_allclose(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE), (1, 1, 1, 1))
+
+
+# --- huge times tiny: a factor beyond any cap times one that vanishes ---------------------------
+# Each state has one factor far beyond CONTRIBUTION_LIMIT (1e18), or beyond float32, and another
+# below its reciprocal; their product, the literal equation's, is moderate or saturates. Every
+# evaluator must give that product. Expected values are the equation evaluated here in float64.
+
+EVALUATORS = pytest.mark.parametrize("evaluator", ["float64", "numpy", "fused"])
+
+
+def light_with(evaluator: str, vertex, normal) -> fixedgl.Lit:
+    """One vertex lit by ``evaluator``: the reference, the numpy plan (a float32 batch below the
+    fused kernels' size) or the fused kernels (the vertex repeated into a batch they take)."""
+    from fixedgl.lighting import fused
+    from fixedgl.lighting.kernels import FUSED_MIN_VERTICES, use_kernels
+
+    if evaluator == "float64":
+        return fixedgl.light([vertex], [normal], precision="float64")
+    if evaluator == "numpy":
+        use_kernels("numpy")
+        try:
+            return fixedgl.light([vertex], [normal])
+        finally:
+            use_kernels("fused")
+    pytest.importorskip("numba")
+    calls = fused.KERNEL_STATS.calls
+    lit = fixedgl.light(np.tile(vertex, (FUSED_MIN_VERTICES, 1)), np.tile(normal, (FUSED_MIN_VERTICES, 1)))
+    assert fused.KERNEL_STATS.calls == calls + 1, "the fused kernels did not run"
+    assert np.all(lit.primary == lit.primary[0])
+    return lit
+
+
+def directional_spot_specular(scale: float, shininess: float, exponent: float, cutoff: float,
+                              spot_cosine: float) -> float:
+    """LIGHT0 along +z (so h = +z), a spot at ``spot_cosine`` off its direction, specular only;
+    the modelview scales by ``scale`` without GL_NORMALIZE, so the eye normal of (0, 0, 1) is
+    (0, 0, 1/scale). Returns the literal ``spot * (n . h)^shininess``."""
+    only_light0(specular=(1, 1, 1, 1))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
+    sine = math.sqrt(1 - spot_cosine**2)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (sine, 0, -spot_cosine))  # -VP . s = spot_cosine
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, cutoff)
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, exponent)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (1, 0.5, 0.25, 1))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, shininess)
+    gl.glScalef(scale, scale, scale)
+    return spot_cosine**exponent * (1 / scale) ** shininess
+
+
+@EVALUATORS
+def test_a_huge_power_times_a_tiny_spot_factor_saturates(evaluator):
+    """The state an independent check found: (n . h)^96 ~ 1e32 (eye normal of length 2.2) times a
+    spot factor ~1e-18 is ~1e14: the specular color saturates, as in Mesa."""
+    product = directional_spot_specular(0.45, 96, 44.6, 79.7, 0.39)
+    assert 1e13 < product and (1 / 0.45) ** 96 > 1e18
+    lit = light_with(evaluator, [0, 0, 0], [0, 0, 1])
+    np.testing.assert_allclose(lit.primary[0, :3], (1, 1, 1), atol=TOL)
+
+
+@EVALUATORS
+@pytest.mark.parametrize("scale, shininess, exponent, cutoff", [
+    (0.45, 96, 128, 79.7),  # the power ~1e33, beyond the cap, within float32
+    (0.05, 128, 128, 90),  # the power ~1e166 and the spot ~1e-167: both beyond float32
+])
+def test_a_huge_power_times_a_tiny_spot_factor_is_their_product(evaluator, scale, shininess, exponent,
+                                                                cutoff):
+    target = 0.3  # choose the spot cosine for a product of 0.3
+    cosine = 2 ** ((math.log2(target) - shininess * math.log2(1 / scale)) / exponent)
+    product = directional_spot_specular(scale, shininess, exponent, cutoff, cosine)
+    assert product == pytest.approx(target, rel=1e-9)
+    lit = light_with(evaluator, [0, 0, 0], [0, 0, 1])
+    np.testing.assert_allclose(lit.primary[0, :3], product * np.array([1, 0.5, 0.25]), atol=2e-5)
+
+
+@EVALUATORS
+@pytest.mark.parametrize("ambient", [False, True])
+def test_a_huge_attenuation_times_a_tiny_spot_factor_is_their_product(evaluator, ambient):
+    """att = 1e24 (constant attenuation 1e-24) times spot ~4e-25: diffuse (and ambient) 0.4."""
+    only_light0(diffuse=(1, 1, 1, 1), ambient=(1, 1, 1, 1) if ambient else (0, 0, 0, 1))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 1))
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_CONSTANT_ATTENUATION, 1e-24)
+    target, exponent = 0.4, 128
+    cosine = 2 ** (math.log2(target * 1e-24) / exponent)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (math.sqrt(1 - cosine**2), 0, -cosine))
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 80)
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, exponent)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1, 0.5, 0.25, 1))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, (0.25, 0.25, 0.25, 1))
+    product = 1e24 * cosine**exponent  # n . VP = 1: the light is straight above the vertex
+    assert product == pytest.approx(target, rel=1e-6)
+    lit = light_with(evaluator, [0, 0, 0], [0, 0, 1])
+    expected = product * (np.array([1, 0.5, 0.25]) + (0.25 if ambient else 0.0))
+    np.testing.assert_allclose(lit.primary[0, :3], expected, atol=2e-5)

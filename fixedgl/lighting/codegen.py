@@ -29,6 +29,10 @@ POSITION_LIMIT = 1e15
 # factor flushed to 0 below TINY_FACTOR changes no color by more than 1e-7.
 VALUE_LIMIT = 1e4
 TINY_FACTOR = 2.0**-50
+# A vertex whose attenuation denominator is below this (a light within 1e-6 of it without constant
+# attenuation, say) is flagged: attenuations stay below 2^40, so a weight times n . VP <= 1 is
+# never near the cap.
+SMALLEST_DENOMINATOR = 2.0**-40
 # Flag a vertex whose spot cosine or n . VP is this close to a discontinuity, or whose squared
 # half-vector (or light-vector, eye-vector, normal) length is below TINY_SQUARED.
 MARGIN = 2e-6
@@ -287,11 +291,53 @@ def _emit_light(src: KernelSource, key: KernelKey, p: str, light: LightKey,
         offset = tuple(f"(({lh} - {vh}) + ({ll} - {vl}))"
                        for lh, ll, vh, vl in zip(high, low, *position))  # type: ignore[misc]
         vp = src.normalized(f"{p}_v", offset)  # type: ignore[arg-type]
-    weights = []
+    weight = _emit_weight(src, key, p, light, vp)
+    if light.ambient and weight:  # unweighted, it is a constant: in "scene_" (see ambient_values)
+        for c in RGB:
+            src.line(f"{src.sum(f'amb_{c}')} += {src.uniform(f'{p}_amb_{c}')} * {p}_w")
+    src.line(f"{p}_ndl = {src.dot(normal, vp)}")
+    unit = key.normal_mode == "normalize"  # then n . VP and n . h are at most 1
+    if light.diffuse:
+        if unit and weight:  # w >= 0: max(+-ndl, 0) w = max(+-(ndl w), 0)
+            src.line(f"{p}_ndlw = {p}_ndl * {p}_w")
+            factors = {face: f"max({sign}{p}_ndlw, ZERO)" for face, sign in zip(key.faces, ("", "-"))}
+        elif weight:  # n . VP may be large: multiplied as its exponent and mantissa
+            src.line(f"{p}_ne, {p}_nm = split_exponent(max(abs({p}_ndl), SMALLEST_NORMAL))")
+            src.line(f"{p}_dl = scaled_exp2_wide({weight[1]} * {p}_nm, {weight[0]} + {p}_ne, k)")
+            factors = {face: f"{p}_dl if {sign}{p}_ndl > ZERO else ZERO"
+                       for face, sign in zip(key.faces, ("", "-"))}
+        else:
+            factors = {face: f"max({sign}{p}_ndl, ZERO)" if unit else f"min(max({sign}{p}_ndl, ZERO), LIMIT)"
+                       for face, sign in zip(key.faces, ("", "-"))}
+        for face in key.faces:
+            src.line(f"{p}_d{face} = {factors[face]}")
+            for c in RGB:
+                src.line(f"{src.sum(f'dif{face}_{c}')} += {p}_d{face} * {src.uniform(f'{p}_dif_{c}')}")
+    if light.specular:
+        _emit_specular(src, key, p, light, vp, normal, to_eye, weight)
+
+
+def _emit_weight(src: KernelSource, key: KernelKey, p: str, light: LightKey,
+                 vp: Vector) -> tuple[str, str] | None:
+    """``w_i = att_i spot_i`` as (log2 part, mantissa) names, None when it is 1; ``{p}_w`` is
+    the weight itself where the ambient or the unit-normal diffuse term multiplies by it.
+
+    The factors multiply as exponents and log2 (the attenuation's mantissa apart): the terms
+    multiply them by ``n . VP`` or the specular power the same way, so a factor beyond float32
+    or the cap times one below its reciprocal is their product (only that is capped). A vertex
+    whose attenuation exceeds ``1 / SMALLEST_DENOMINATOR`` is flagged. Without GL_NORMALIZE the
+    log2 are float64 (``wide``): a steep power of a base far from 1 is a large log2, whose
+    fraction float32 would not keep."""
+    wide = key.normal_mode != "normalize"
+    logs, mantissa = [], "ONE"
     if light.attenuated:
         k0, k1, k2 = (src.uniform(f"{p}_k{n}") for n in range(3))
-        src.line(f"{p}_att = min(ONE / ({k0} + {k1} * {p}_v_len + {k2} * {p}_v_2), LIMIT)")
-        weights.append(f"{p}_att")
+        src.line(f"{p}_den = {k0} + {k1} * {p}_v_len + {k2} * {p}_v_2")
+        src.flag(f"{p}_den < SMALLEST_DENOMINATOR")
+        src.line(f"{p}_att = ONE / max({p}_den, SMALLEST_DENOMINATOR)")
+        src.line(f"{p}_ae, {p}_am = split_exponent({p}_att)")
+        logs.append(f"{p}_ae")
+        mantissa = f"{p}_am"
     if light.spot:
         direction = src.vector_uniform(f"{p}_spot")
         cutoff, exponent = src.uniform(f"{p}_cutoff"), src.uniform(f"{p}_exponent")
@@ -301,41 +347,23 @@ def _emit_light(src: KernelSource, key: KernelKey, p: str, light: LightKey,
         # cos^e with a large e magnifies every rounding of cos near 1: the power takes
         # cos - 1 = -|VP + s|^2 / 2 as well (VP and s are unit vectors), exact to float32.
         offset = _half_squared_distance(src, f"{p}_sd", vp, direction, "+")
-        src.line(f"{p}_spot = power_near_one({p}_cos, -{offset}, {exponent}, k)")  # cos < 0: zeroed below
-        src.line(f"{p}_spot = {p}_spot if {p}_cos >= {cutoff} else ZERO")
-        weights.append(f"{p}_spot")
-    weight = None
-    if weights:
-        weight = f"{p}_w"
-        src.line(f"{weight} = min({' * '.join(weights)}, LIMIT)")
-        src.line(f"{weight} = {weight} if {weight} >= TINY_FACTOR else ZERO")  # no float32 denormals
-    if light.ambient and weight:  # unweighted, it is a constant: in "scene_" (see ambient_values)
-        for c in RGB:
-            color = src.uniform(f"{p}_amb_{c}")
-            src.line(f"{src.sum(f'amb_{c}')} += {color} * {weight}" if weight
-                     else f"{src.sum(f'amb_{c}')} += {color}")
-    src.line(f"{p}_ndl = {src.dot(normal, vp)}")
-    unit = key.normal_mode == "normalize"  # then n . VP and n . h are at most 1: no caps
-    if light.diffuse and unit and weight:  # w >= 0: max(+-ndl, 0) w = max(+-(ndl w), 0)
-        src.line(f"{p}_ndlw = {p}_ndl * {weight}")
-        for face, sign in zip(key.faces, ("", "-")):
-            src.line(f"{p}_d{face} = max({sign}{p}_ndlw, ZERO)")
-            for c in RGB:
-                src.line(f"{src.sum(f'dif{face}_{c}')} += {p}_d{face} * {src.uniform(f'{p}_dif_{c}')}")
-    elif light.diffuse:
-        for face, sign in zip(key.faces, ("", "-")):
-            factor = f"max({sign}{p}_ndl, ZERO)" if unit else f"min(max({sign}{p}_ndl, ZERO), LIMIT)"
-            if weight:
-                factor = f"{factor} * {weight}" if unit else f"min({factor} * {weight}, LIMIT)"
-            src.line(f"{p}_d{face} = {factor}")
-            for c in RGB:
-                src.line(f"{src.sum(f'dif{face}_{c}')} += {p}_d{face} * {src.uniform(f'{p}_dif_{c}')}")
-    if light.specular:
-        _emit_specular(src, key, p, light, vp, normal, to_eye, weight)
+        log2_power = "log2_power_wide" if wide else "log2_power_near_one"
+        src.line(f"{p}_ls = {log2_power}({p}_cos, -{offset}, {exponent}, k)")  # cos < 0: below
+        src.line(f"{p}_ls = {p}_ls if {p}_cos >= {cutoff} else {'NO_FACTOR_WIDE' if wide else 'NO_FACTOR'}")
+        logs.append(f"{p}_ls")
+    if not logs:
+        return None
+    src.line(f"{p}_lw = {' + '.join(logs)}")
+    if light.ambient or (light.diffuse and key.normal_mode == "normalize"):
+        if light.spot:
+            src.line(f"{p}_w = {'scaled_exp2_wide' if wide else 'scaled_exp2'}({mantissa}, {p}_lw, k)")
+        else:  # at most 1 / SMALLEST_DENOMINATOR; flushed below TINY_FACTOR (no float32 denormals)
+            src.line(f"{p}_w = {p}_att if {p}_att >= TINY_FACTOR else ZERO")
+    return f"{p}_lw", mantissa
 
 
 def _emit_specular(src: KernelSource, key: KernelKey, p: str, light: LightKey, vp: Vector, normal: Vector,
-                   to_eye: Vector | None, weight: str | None) -> None:
+                   to_eye: Vector | None, weight: tuple[str, str] | None) -> None:
     """``f_i (n . h_i)^s s_cli``, for each face; ``f_i`` is ``n . VP_i > 0`` (a discontinuity:
     flagged near 0)."""
     if light.directional and to_eye is None:
@@ -363,11 +391,15 @@ def _emit_specular(src: KernelSource, key: KernelKey, p: str, light: LightKey, v
         if unit:
             offset = f"-{_half_squared_distance(src, f'{p}_hd', normal, h, '-')}"
     if unit:
-        src.line(f"{p}_pow = power_near_one(max({p}_base, ZERO), {offset}, {exponent}, k)")
-    else:
-        src.line(f"{p}_pow = power(min(max({p}_base, ZERO), LIMIT), {exponent}, k)")
+        src.line(f"{p}_lp = log2_power_near_one(max({p}_base, ZERO), {offset}, {exponent}, k)")
+    else:  # n . h may exceed 1, its power the cap or float32: only the product is capped
+        src.line(f"{p}_hb = max({p}_base, ZERO)")
+        src.line(f"{p}_lp = log2_power_wide({p}_hb, {p}_hb - ONE, {exponent}, k)")
+    scaled_exp2 = "scaled_exp2" if unit else "scaled_exp2_wide"
     if weight:
-        src.line(f"{p}_pow = min({p}_pow * {weight}, LIMIT)")
+        src.line(f"{p}_pow = {scaled_exp2}({weight[1]}, {p}_lp + {weight[0]}, k)")
+    else:
+        src.line(f"{p}_pow = {scaled_exp2}(ONE, {p}_lp, k)")
     for face, gate in zip(key.faces, (f"{p}_ndl > ZERO", f"{p}_ndl < ZERO")):
         src.line(f"{p}_s{face} = {p}_pow if {gate} else ZERO")
         for c in RGB:
@@ -423,7 +455,8 @@ HEADER = '''"""Generated by fixedgl.lighting.codegen; do not edit. Named after t
 import numpy as np
 from numba import njit
 
-from fixedgl.lighting.simd_math import power, power_constants, power_near_one, prefer_wide_vectors
+from fixedgl.lighting.simd_math import (log2_power_near_one, log2_power_wide, power_constants,
+                                        prefer_wide_vectors, scaled_exp2, scaled_exp2_wide, split_exponent)
 
 ZERO = np.float32(0.0)
 ONE = np.float32(1.0)
@@ -432,6 +465,10 @@ LIMIT = np.float32({limit!r})
 MARGIN = np.float32({margin!r})
 TINY_SQUARED = np.float32({tiny!r})
 TINY_FACTOR = np.float32({tiny_factor!r})
+SMALLEST_DENOMINATOR = np.float32({smallest_denominator!r})
+SMALLEST_NORMAL = np.float32(1.17549435e-38)
+NO_FACTOR = np.float32(-np.inf)  # the log2 of a zero factor
+NO_FACTOR_WIDE = -np.inf
 HUGE_SQUARED = np.float32(1e30)
 POSITION_LIMIT = {position_limit!r}
 
@@ -450,7 +487,8 @@ def _assemble(key: KernelKey, src: KernelSource) -> str:
     """The kernel: state loads, scratch arrays, and per block, views of the inputs and outputs
     (so every pass indexes from 0: LLVM then knows the indices are in range and vectorizes)."""
     head = HEADER.format(limit=CONTRIBUTION_LIMIT, margin=MARGIN, tiny=TINY_SQUARED,
-                         tiny_factor=TINY_FACTOR, position_limit=POSITION_LIMIT)
+                         tiny_factor=TINY_FACTOR, smallest_denominator=SMALLEST_DENOMINATOR,
+                         position_limit=POSITION_LIMIT)
     width = key.position_width
     lines = [f"u_{name} = u[{slot}]" if kind == "wide" else f"u_{name} = np.float32(u[{slot}])"
              for slot, (name, kind) in enumerate(src.uniforms)]

@@ -8,10 +8,13 @@ material term multiplies once per vertex:
 
 Geometry (vertex-to-light vectors, distances, half vectors, the attenuation and the cone test)
 is formed in float64 from the float64 eye-space positions (:mod:`fixedgl.lighting.geometry`), so
-no cancellation happens in float32; dot products, powers and color products then run in
-float32. A directional light seen by the infinite viewer has a constant half vector, computed
-once. Factors are capped as in the reference (at ``CONTRIBUTION_LIMIT``; an undefined one, NaN,
-is 0) before they multiply, so their products stay finite in float32.
+no cancellation happens in float32. So are the per-vertex scalars: the dot products, the
+factors and their products (a normal of any length keeps its terms); the colors they weight are
+summed and multiplied in float32. A directional light seen by the infinite viewer has a constant
+half vector, computed once. The factors of each term (``w_i``, then ``n . VP_i`` or
+``f_i (n . h_i)^s_rm``) multiply as in the reference, as the sum of their log2: an overflowing power
+times a vanishing spot factor is their finite product, and only that product is capped (at
+``CONTRIBUTION_LIMIT``; an undefined one, NaN, is 0) before it multiplies the float32 colors.
 
 The :mod:`fixedgl.extensions` models are in the key (``LightingKey.phong``, ``LightKey.falloff``):
 Phong's ``R . E`` replaces the half vector (formed in float64, like it), a radius falloff
@@ -30,8 +33,11 @@ from fixedgl.lighting.geometry import (
     attenuation_factor,
     cutoff_cosine,
     eye_vector,
+    factor_product,
     falloff_factor,
     light_vector,
+    log2_factor,
+    log2_power,
 )
 from fixedgl.lighting.key import LightingKey, LightKey
 from fixedgl.lighting.materials import FaceMaterial
@@ -40,8 +46,6 @@ from fixedgl.state import LightingState, LightState
 
 F32 = np.float32
 LIMIT = F32(CONTRIBUTION_LIMIT)
-# Normals longer than 2^this or shorter than 2^-this are rescaled before the float32 cast.
-NORMAL_LIMIT_EXPONENT = 64
 
 
 @dataclass
@@ -67,30 +71,6 @@ def plan_for(key: LightingKey) -> LightingPlan:
 
 def _rgb(color: tuple[float, ...]) -> np.ndarray:
     return np.asarray(color[:3], dtype=F32)
-
-
-def _float32_normals(normal: np.ndarray) -> np.ndarray:
-    """Eye-space normals as float32. A row longer than 2^64 (beyond float32, say) or shorter than
-    2^-64 (below it) is first scaled by a power of two to about that length: its direction and
-    the signs of its dot products are kept exactly, and its terms still saturate or vanish as
-    they do in float64 (where n . VP is then above ``CONTRIBUTION_LIMIT`` or below 1e-19)."""
-    largest = np.max(np.abs(normal), axis=-1, keepdims=True)
-    big = largest > 2.0**NORMAL_LIMIT_EXPONENT
-    small = (largest < 2.0**-NORMAL_LIMIT_EXPONENT) & (largest > 0)
-    if not (big.any() or small.any()):
-        return normal.astype(F32)
-    big &= np.isfinite(largest)
-    _, exponent = np.frexp(np.where(big | small, largest, 1.0))
-    target = np.where(big, NORMAL_LIMIT_EXPONENT, -NORMAL_LIMIT_EXPONENT)
-    shift = np.where(big | small, target - exponent, 0)
-    return np.ldexp(normal, shift).astype(F32)
-
-
-def _power(base: np.ndarray, exponent: float) -> np.ndarray:
-    """``base ** exponent`` in float32 (0^0 = 1). A NaN exponent (GL accepts one) makes the
-    power undefined: 0, as in the reference, except that 1^NaN = 1."""
-    power = np.power(base, F32(exponent))
-    return np.where(np.isnan(power), F32(0), power) if np.isnan(exponent) else power
 
 
 def _rowdot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -121,88 +101,84 @@ class LightingPlan:
         faces = _Faces(count, key.two_side)
         materials = (front, back)
         with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
-            n = _float32_normals(normal)
             to_eye = eye_vector(vertex) if key.local_viewer else None  # float64
             for light_key in key.lights:
                 light = lighting.lights[light_key.index]
-                ambient = self._add_light(light_key, light, n, normal, vertex, to_eye, ambient, faces,
-                                          materials)
+                ambient = self._add_light(light_key, light, normal, vertex, to_eye, ambient, faces, materials)
             return self._combine(ambient, faces, materials, lighting)
 
-    def _add_light(self, lk: LightKey, light: LightState, n: np.ndarray, n64: np.ndarray,
-                   vertex: np.ndarray, to_eye: np.ndarray | None, ambient: np.ndarray, faces: _Faces,
+    def _add_light(self, lk: LightKey, light: LightState, n64: np.ndarray, vertex: np.ndarray,
+                   to_eye: np.ndarray | None, ambient: np.ndarray, faces: _Faces,
                    materials: tuple[FaceMaterial, FaceMaterial]) -> np.ndarray:
         # float64: no cancellation, and w = 0 handled as the spec says
         vp64, distance = light_vector(np.asarray(light.position, dtype=np.float64), vertex)
-        vp = vp64.astype(F32)
-        weight = self._weight(lk, light, vp64, distance)
+        log2_weight = self._log2_weight(lk, light, vp64, distance)
         if lk.ambient:
             color = _rgb(light.ambient)
-            ambient = ambient + (color if weight is None else weight[:, None] * color)
-        n_dot_vp = _rowdot(n, vp)
+            ambient = ambient + (color if log2_weight is None
+                                 else factor_product(log2_weight).astype(F32)[:, None] * color)
+        n_dot_vp = _rowdot(n64, vp64)
         n_dot_h = None
         if lk.specular:
             if self.key.phong:  # R . E is the same for both faces: -n reflects L to the same R
                 n_dot_h = self._reflection_dot_eye(n64, vp64, to_eye)
             else:
-                n_dot_h = _rowdot(n, self._half_vector(vp64, to_eye))
+                n_dot_h = _rowdot(n64, self._half_vector(vp64, to_eye))
         for face, sign in enumerate(faces.signs):
-            facing = n_dot_vp * F32(sign)
+            facing = n_dot_vp * sign
             if lk.diffuse:
-                w = np.minimum(np.fmax(facing, F32(0)), LIMIT)  # > 1 for an unnormalized normal; NaN -> 0
-                w = w if weight is None else np.minimum(w * weight, LIMIT)
+                cosine = np.fmax(facing, 0.0)  # > 1 for an unnormalized normal; NaN -> 0
+                w = factor_product(log2_factor(cosine), 0.0 if log2_weight is None else log2_weight)
+                w = w.astype(F32)
                 faces.diffuse[face] += w[:, None] * _rgb(light.diffuse)
             if lk.specular:
-                base = n_dot_h if self.key.phong else n_dot_h * F32(sign)
-                s = self._specular_power(facing, base, materials[face].shininess,
-                                         self.key.shininess_zero[face])
-                s = s if weight is None else np.minimum(s * weight, LIMIT)
+                base = n_dot_h if self.key.phong else n_dot_h * sign
+                log2_power_ = self._log2_specular_power(base, materials[face].shininess,
+                                                        self.key.shininess_zero[face])
+                s = factor_product(log2_power_, 0.0 if log2_weight is None else log2_weight)
+                s = np.where(facing > 0, s, 0.0).astype(F32)  # f_i: gated on N.L, not on N.H
                 faces.specular[face] += s[:, None] * _rgb(light.specular)
         return ambient
 
     @staticmethod
-    def _weight(lk: LightKey, light: LightState, vp64: np.ndarray,
-                distance: np.ndarray | None) -> np.ndarray | None:
-        """``att_i * spot_i`` per vertex, or None when it is 1 everywhere."""
-        weight = None
+    def _log2_weight(lk: LightKey, light: LightState, vp64: np.ndarray,
+                     distance: np.ndarray | None) -> np.ndarray | None:
+        """log2 of ``att_i * spot_i`` per vertex (float64), or None when the weight is 1 everywhere."""
+        log2_weight = None
         if lk.attenuated and lk.falloff is not None:  # an extension's radius falloff
-            weight = falloff_factor(lk.falloff, light.attenuation_radius, distance).astype(F32)
+            log2_weight = log2_factor(falloff_factor(lk.falloff, light.attenuation_radius, distance))
         elif lk.attenuated:
-            weight = attenuation_factor(light.attenuation, distance).astype(F32)
+            log2_weight = log2_factor(attenuation_factor(light.attenuation, distance))
         if lk.spot:
             # The cone test is a discontinuity: decide it in float64, as the reference does.
             direction = safe_normalize(np.asarray(light.spot_direction, dtype=np.float64))
             cosine = -_rowdot(np.atleast_2d(vp64), direction)
             inside = cosine >= cutoff_cosine(light.spot_cutoff)
-            power = _power(np.maximum(cosine, 0.0).astype(F32), light.spot_exponent)
-            spot = np.where(inside, power, F32(0))
-            weight = spot if weight is None else weight * spot
-        return weight
+            log2_spot = np.where(inside, log2_power(np.maximum(cosine, 0.0), light.spot_exponent), -np.inf)
+            log2_weight = log2_spot if log2_weight is None else log2_weight + log2_spot
+        return log2_weight
 
     @staticmethod
     def _half_vector(vp64: np.ndarray, to_eye: np.ndarray | None) -> np.ndarray:
-        """``h_i`` in float32, formed in float64: ``VP + VP_e`` cancels when the light faces the
-        eye, and float32 would lose the direction there. Constant for a directional light seen
-        by the infinite viewer."""
-        return safe_normalize(vp64 + (EYE_AT_INFINITY if to_eye is None else to_eye)).astype(F32)
+        """``h_i``, in float64: ``VP + VP_e`` cancels when the light faces the eye, and float32
+        would lose the direction there. Constant for a directional light seen by the infinite
+        viewer."""
+        return safe_normalize(vp64 + (EYE_AT_INFINITY if to_eye is None else to_eye))
 
     @staticmethod
     def _reflection_dot_eye(n64: np.ndarray, vp64: np.ndarray, to_eye: np.ndarray | None) -> np.ndarray:
-        """Extension (FIXEDGL_PHONG): ``R (.) E`` with ``R = 2 (L . n) n - L``, formed in float64
-        (``R . E`` near 1 is where the power is steep) and capped as the reference caps it."""
+        """Extension (FIXEDGL_PHONG): ``R (.) E`` with ``R = 2 (L . n) n - L``, formed and kept in
+        float64 (``R . E`` near 1 is where the power is steep); NaN gives 0, as in the reference."""
         r = 2.0 * np.einsum("ij,ij->i", vp64, n64)[:, None] * n64 - vp64
-        r_dot_e = _rowdot(r, EYE_AT_INFINITY if to_eye is None else to_eye)
-        capped = np.minimum(np.fmax(r_dot_e, 0.0), CONTRIBUTION_LIMIT)
-        return np.where(np.isnan(r_dot_e), 0.0, capped).astype(F32)
+        return np.fmax(_rowdot(r, EYE_AT_INFINITY if to_eye is None else to_eye), 0.0)
 
     @staticmethod
-    def _specular_power(n_dot_vp: np.ndarray, n_dot_h: np.ndarray, shininess: float,
-                        shininess_zero: bool) -> np.ndarray:
-        lit = n_dot_vp > 0  # f_i: specular is gated on N.L, not on N.H
-        if shininess_zero:  # 0^0 = 1
-            return lit.astype(F32)
-        power = np.minimum(_power(np.fmax(n_dot_h, F32(0)), shininess), LIMIT)
-        return np.where(lit, power, F32(0))
+    def _log2_specular_power(n_dot_h: np.ndarray, shininess: float,
+                             shininess_zero: bool) -> np.ndarray | float:
+        """log2 of ``(n (.) h_i)^s_rm`` (float64); 0 for shininess 0 (0^0 = 1)."""
+        if shininess_zero:
+            return 0.0
+        return log2_power(np.fmax(n_dot_h, 0.0), shininess)
 
     def _combine(self, ambient: np.ndarray, faces: _Faces, materials: tuple[FaceMaterial, FaceMaterial],
                  lighting: LightingState) -> Lit:

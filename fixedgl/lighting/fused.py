@@ -185,14 +185,15 @@ def pack_uniforms(kernel: CompiledKernel, key: LightingKey, lighting: LightingSt
 
 def light_space_for(key: LightingKey, normal_mode: str, modelview: np.ndarray) -> np.ndarray | None:
     """The matrix taking eye-space light directions into object space, when lighting there gives
-    the same ``n . VP`` and ``n . h`` (every light directional, infinite viewer, and a normal
-    length the modelview does not change, or no normalization), else None.
+    the same ``n . VP`` and ``n . h`` (every light directional and no spot, infinite viewer, and a
+    normal length the modelview does not change, or no normalization), else None. A spot's cone
+    is measured from the unit eye-space ``VP``, which object space does not keep.
 
     With ``n_eye = s A n`` (A the normal matrix, s the rescale factor or 1), ``n_eye . L =
     n . (s A^T L)``; GL_NORMALIZE divides by ``|A n|``, which is ``c |n|`` only when ``A`` is ``c``
     times a rotation: then ``L`` goes by ``A^T / c`` and the normal is normalized where it is.
     """
-    if key.positional or key.local_viewer:
+    if key.positional or key.local_viewer or any(light.spot for light in key.lights):
         return None
     a = normal_matrix(modelview)
     if normal_mode == "normalize":

@@ -10,8 +10,11 @@ Formed so that degenerate inputs still have a defined, finite answer:
   reverse of its own direction, at infinite distance.
 * A light on the vertex gives a zero ``VP_i`` (no diffuse or specular term) at distance 0.
 * The attenuation polynomial only has the terms whose coefficient is non-zero, so a zero
-  coefficient times an infinite distance is 0, not NaN; the factor is capped at
-  ``CONTRIBUTION_LIMIT`` (a light on the vertex) and an undefined (NaN) factor is 0.
+  coefficient times an infinite distance is 0, not NaN. A light on the vertex with no constant
+  attenuation gives an infinite factor; it is not capped here (see ``factor_product``).
+* The factors of a term (attenuation, spot, ``n . VP`` or the specular power) are multiplied as
+  the sum of their log2 (``factor_product``): an overflowing power times a vanishing spot factor
+  is still their finite product. Only that product is capped, at ``CONTRIBUTION_LIMIT``.
 * The cone's cosine is ``sin(90 - cutoff)``: exactly 0 at a cutoff of 90 (the specification's
   cone includes the boundary) and accurate to the last bit near it.
 """
@@ -32,6 +35,32 @@ EYE_AT_INFINITY = np.array([0.0, 0.0, 1.0])  # the infinite viewer's direction, 
 def capped(factor: np.ndarray) -> np.ndarray:
     """``factor`` capped at ``CONTRIBUTION_LIMIT``; NaN (an undefined factor) becomes 0."""
     return np.where(np.isnan(factor), 0.0, np.minimum(factor, CONTRIBUTION_LIMIT))
+
+
+def log2_factor(factor: np.ndarray | float) -> np.ndarray:
+    """log2 of a factor >= 0: -inf for 0, inf for an infinite factor, NaN for an undefined one."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.log2(np.asarray(factor, dtype=np.float64))
+
+
+def log2_power(base: np.ndarray, exponent: float) -> np.ndarray:
+    """log2 of ``base ** exponent`` for ``base >= 0``, without forming the power (it may overflow
+    where its product with another factor does not). ``x^0 = 1`` (so ``0^0 = 1``) and
+    ``1^NaN = 1``, as ``pow`` has them; any other power with a NaN exponent is undefined (NaN)."""
+    base = np.asarray(base, dtype=np.float64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        logs = exponent * np.log2(base)
+    return np.where((exponent == 0) | (base == 1), 0.0, logs)
+
+
+def factor_product(*log2_factors: np.ndarray | float) -> np.ndarray:
+    """The product of factors given by their log2 (``log2_factor``, ``log2_power``): the literal
+    product, formed without overflow or underflow of the factors themselves, capped at
+    ``CONTRIBUTION_LIMIT`` (a product that large saturates every color above 1e-18 it multiplies;
+    an infinite one is the cap). A zero factor times an infinite one (a light on the vertex outside its
+    cone) and an undefined (NaN) factor give 0, so the terms that do not depend on them remain."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        return capped(np.exp2(sum(log2_factors, np.float64(0.0))))
 
 
 def _scaled(points: np.ndarray) -> np.ndarray:
@@ -86,7 +115,8 @@ def eye_vector(vertices: np.ndarray) -> np.ndarray:
 
 
 def attenuation_factor(attenuation: tuple[float, float, float], distance: np.ndarray) -> np.ndarray:
-    """``att_i = 1 / (k0 + k1 d + k2 d^2)``, capped; terms with a zero coefficient are left out."""
+    """``att_i = 1 / (k0 + k1 d + k2 d^2)``, uncapped (infinite for a zero denominator); terms with
+    a zero coefficient are left out."""
     k0, k1, k2 = attenuation
     with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
         denominator = np.full(np.shape(distance), k0, dtype=np.float64)
@@ -94,7 +124,7 @@ def attenuation_factor(attenuation: tuple[float, float, float], distance: np.nda
             denominator = denominator + k1 * distance
         if k2 != 0:
             denominator = denominator + k2 * distance * distance
-        return capped(1.0 / denominator)
+        return 1.0 / denominator
 
 
 def falloff_factor(model: int, radius: float, distance: np.ndarray) -> np.ndarray:

@@ -9,10 +9,13 @@ This is the evaluator the fast one is measured against: clarity over speed.
 The opt-in extensions of :mod:`fixedgl.extensions` replace ``(n . h_i)`` by ``(R . E)``
 (FIXEDGL_PHONG) and ``att_i`` by a radius falloff, each stated in its own function below.
 
-Where the literal equation overflows (a light on the vertex with no constant attenuation, the
-power of an unnormalized normal) the factor is capped at ``CONTRIBUTION_LIMIT``, so a zero factor
-elsewhere still gives 0; an undefined factor (NaN: a NaN normal or position) is 0, so the terms
-that do not depend on it remain. The geometry (light vectors, distances, the eye vector, the
+The factors of each term (``att_i``, ``spot_i``, then ``n . VP_i`` or ``f_i (n . h_i)^s_rm``) are
+multiplied as the sum of their log2 (:func:`~fixedgl.lighting.geometry.factor_product`): a
+power that overflows (``(n . h)^s`` of an unnormalized normal) times a spot factor that underflows
+is still their finite product. Only the product is capped, at ``CONTRIBUTION_LIMIT``, where it is
+infinite or beyond any color (a light on the vertex with no constant attenuation); a zero factor
+times an infinite one, and an undefined factor (NaN: a NaN normal or position), give 0, so the
+terms that do not depend on them remain. The geometry (light vectors, distances, the eye vector, the
 cone's cosine) comes from :mod:`fixedgl.lighting.geometry`, which also gives points with w = 0
 the specification's meaning.
 """
@@ -29,7 +32,10 @@ from fixedgl.lighting.geometry import (
     capped,
     cutoff_cosine,
     eye_vector,
+    factor_product,
     light_vector,
+    log2_factor,
+    log2_power,
 )
 from fixedgl.lighting.materials import FaceMaterial
 from fixedgl.lighting.result import Lit, clamp_color
@@ -37,8 +43,8 @@ from fixedgl.state import LightModelState, LightState
 
 
 def dot_clamped(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """The spec's ``a (.) b = max(a . b, 0)``, capped (an unnormalized normal); NaN gives 0."""
-    return capped(np.fmax(np.sum(a * b, axis=-1), 0.0))
+    """The spec's ``a (.) b = max(a . b, 0)``; NaN gives 0."""
+    return np.fmax(np.sum(a * b, axis=-1), 0.0)
 
 
 def vertex_to_light(light: LightState, vertex: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
@@ -51,7 +57,8 @@ def vertex_to_light(light: LightState, vertex: np.ndarray) -> tuple[np.ndarray, 
 
 
 def attenuation(light: LightState, distance: np.ndarray | None) -> np.ndarray | float:
-    """``att_i = 1 / (k0 + k1 d + k2 d^2)`` for a positional light, 1 for a directional one.
+    """``att_i = 1 / (k0 + k1 d + k2 d^2)`` for a positional light (infinite for a zero
+    denominator), 1 for a directional one.
 
     With a :mod:`fixedgl.extensions` attenuation model the positional light's factor is that
     model's falloff of ``d`` over the radius instead (a directional light stays 1)."""
@@ -93,14 +100,15 @@ FALLOFFS = {
 }
 
 
-def spotlight(light: LightState, vp: np.ndarray) -> np.ndarray | float:
-    """``spot_i``: 1 with cutoff 180, else ``(-VP . s)^exponent`` inside the cone and 0 outside."""
+def log2_spotlight(light: LightState, vp: np.ndarray) -> np.ndarray | float:
+    """log2 of ``spot_i``: 1 with cutoff 180, else ``(-VP . s)^exponent`` inside the cone and 0
+    outside (log2 0 = -inf)."""
     if not light.is_spot:
-        return 1.0
+        return 0.0
     s = safe_normalize(np.asarray(light.spot_direction, dtype=np.float64))
     cosine = np.sum(-vp * s, axis=-1)
     inside = cosine >= cutoff_cosine(light.spot_cutoff)
-    return capped(np.where(inside, np.power(np.maximum(cosine, 0.0), light.spot_exponent), 0.0))
+    return np.where(inside, log2_power(np.maximum(cosine, 0.0), light.spot_exponent), -np.inf)
 
 
 def half_vector(vp: np.ndarray, vertex: np.ndarray, local_viewer: bool) -> np.ndarray:
@@ -127,21 +135,24 @@ def ambient_term(light: LightState, m: FaceMaterial) -> np.ndarray:
     return m.ambient[..., :3] * np.asarray(light.ambient[:3])
 
 
-def diffuse_term(light: LightState, m: FaceMaterial, n: np.ndarray, vp: np.ndarray) -> np.ndarray:
-    """``(n (.) VP_i) d_cm * d_cli``."""
-    return dot_clamped(n, vp)[:, None] * m.diffuse[..., :3] * np.asarray(light.diffuse[:3])
+def diffuse_term(light: LightState, m: FaceMaterial, n: np.ndarray, vp: np.ndarray,
+                 log2_weight: np.ndarray | float) -> np.ndarray:
+    """``att_i spot_i (n (.) VP_i) d_cm * d_cli``; ``log2_weight`` is log2 of ``att_i spot_i``."""
+    factor = factor_product(log2_weight, log2_factor(dot_clamped(n, vp)))
+    return factor[:, None] * m.diffuse[..., :3] * np.asarray(light.diffuse[:3])
 
 
 def specular_term(light: LightState, m: FaceMaterial, n: np.ndarray, vp: np.ndarray,
-                  base: np.ndarray) -> np.ndarray:
-    """``f_i (n (.) h_i)^s_rm s_cm * s_cli``, with ``f_i = 1`` only where ``n . VP_i > 0``;
-    ``base`` is ``n (.) h_i`` (or, under FIXEDGL_PHONG, ``R (.) E``).
+                  base: np.ndarray, log2_weight: np.ndarray | float) -> np.ndarray:
+    """``att_i spot_i f_i (n (.) h_i)^s_rm s_cm * s_cli``, with ``f_i = 1`` only where
+    ``n . VP_i > 0``; ``base`` is ``n (.) h_i`` (or, under FIXEDGL_PHONG, ``R (.) E``), above 1
+    for an unnormalized normal.
 
-    ``0^0 = 1``: with shininess 0 the specular term is ``f_i s_cm * s_cli``.
+    ``0^0 = 1``: with shininess 0 the specular term is ``att_i spot_i f_i s_cm * s_cli``.
     """
     f = np.sum(n * vp, axis=-1) > 0
-    power = capped(np.power(base, m.shininess))  # n . h > 1 for an unnormalized normal
-    return np.where(f, power, 0.0)[:, None] * m.specular[..., :3] * np.asarray(light.specular[:3])
+    factor = factor_product(log2_weight, log2_power(base, m.shininess))
+    return np.where(f, factor, 0.0)[:, None] * m.specular[..., :3] * np.asarray(light.specular[:3])
 
 
 def lit_face(lights: list[LightState], model: LightModelState, m: FaceMaterial,
@@ -153,15 +164,16 @@ def lit_face(lights: list[LightState], model: LightModelState, m: FaceMaterial,
     primary[:, :3] = m.emission[..., :3] + m.ambient[..., :3] * np.asarray(model.ambient[:3])
     for light in lights:
         vp, distance = vertex_to_light(light, vertex)
-        weight = capped(attenuation(light, distance) * spotlight(light, vp))
-        scale = np.broadcast_to(weight, (count,))[:, None]
+        log2_weight = np.broadcast_to(log2_factor(attenuation(light, distance)) + log2_spotlight(light, vp),
+                                      (count,))  # att_i * spot_i
         if model.phong:
             base = phong_base(n, vp, vertex, model.local_viewer)
         else:
             base = dot_clamped(n, half_vector(vp, vertex, model.local_viewer))
-        specular = specular_term(light, m, n, vp, base)
-        primary[:, :3] += scale * (ambient_term(light, m) + diffuse_term(light, m, n, vp))
-        (secondary if model.separate_specular else primary)[:, :3] += scale * specular
+        primary[:, :3] += factor_product(log2_weight)[:, None] * ambient_term(light, m)
+        primary[:, :3] += diffuse_term(light, m, n, vp, log2_weight)
+        specular = specular_term(light, m, n, vp, base, log2_weight)
+        (secondary if model.separate_specular else primary)[:, :3] += specular
     primary[:, 3] = m.diffuse[..., 3]  # alpha is the material's diffuse alpha
     secondary[:, 3] = 1.0
     return primary, secondary

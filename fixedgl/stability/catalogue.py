@@ -179,7 +179,25 @@ def spot_cases() -> list[Scene]:
                         spot_cutoff=cutoff, spot_exponent=exponent)
         cases.append(_scene(f"spot {name}", "spot cone edges and exponents with bases near 0 and 1",
                             vertices, normals, labels=labels, lights=(light,)))
+    cases.append(steep_spot_on_a_steep_power())
     return cases
+
+
+def steep_spot_on_a_steep_power() -> Scene:
+    """A directional spot light along +z, its factor 0.39^44.6 ~ 6e-19, on normals of length 2.2
+    (a modelview scaling by 0.45, no GL_NORMALIZE) with shininess 96: ``(n . h)^96`` reaches 1e33,
+    beyond any cap, and only the product of the two is finite and moderate (or saturates)."""
+    cosine = 0.39
+    light = replace(BASE_LIGHT, position=(0.0, 0.0, 1.0, 0.0), spot_cutoff=79.7, spot_exponent=44.6,
+                    spot_direction=(math.sqrt(1 - cosine**2), 0.0, -cosine))
+    # untilted, spot * power ~ 2^50; tilted by 0.8 rad, cos^96 takes 2^-50 off: ~1
+    tilts = {"untilted": 0.0, "tilted 0.78": 0.78, "tilted 0.8": 0.8, "tilted 0.82": 0.82,
+             "tilted 0.85": 0.85}
+    normals = [(math.sin(t), 0.0, math.cos(t)) for t in tilts.values()]
+    return _scene("spot exponent 44.6 on shininess 96, normals of length 2.2",
+                  "a spot factor of 6e-19 times a specular power of up to 1e33", [ORIGIN] * len(tilts),
+                  normals, labels=tuple(tilts), lights=(light,),
+                  material=replace(BASE_MATERIAL, shininess=96.0), draw_ops=(("scale", 0.45, 0.45, 0.45),))
 
 
 # --- shininess -----------------------------------------------------------------------------------
