@@ -38,7 +38,6 @@ FRAME_XFAILS = {
     "multitex": "texture unit 1 (multitexture) is not drawn yet",
     "texture3d": "3D textures (GL_TEXTURE_3D) are not drawn yet",
     "cubemap": "cube map textures (GL_TEXTURE_CUBE_MAP) are not drawn yet",
-    "fogcoord": "per-vertex fog coordinates (glFogCoord in glBegin/glEnd) are not drawn, the current one is",
     "tess": "the smooth star's triangles differ from libGLU's tessellation (shading off by up to 11/255)",
     "pointp": "point size attenuation (GL_POINT_DISTANCE_ATTENUATION) and GL_POINT_SMOOTH are not drawn yet",
     "colormat": "glEnable(GL_COLOR_MATERIAL) copies the current color (Mesa waits for a color change)",
@@ -48,12 +47,21 @@ FRAME_XFAILS = {
     "accpersp": "Mesa accumulates the window's sRGB colors in linear light",
     "dof": "Mesa accumulates the window's sRGB colors in linear light",
 }
+# program stem -> the missing API it stops at: the program cannot run until that lands (strict: it
+# fails with ProgramCannotRun naming the call until then, and the test says so once it runs).
+RUN_XFAILS = {
+    "surface": "GLU NURBS (gluNewNurbsRenderer, gluNurbsSurface) is not provided yet",
+}
 # Programs whose window only shows the clear color: an empty frame is theirs.
 BLANK_BY_DESIGN = {"texprox", "unproject"}
 
 
 class FrameMismatch(AssertionError):
     """The program ran on both sides but its frames differ."""
+
+
+class ProgramCannotRun(AssertionError):
+    """The program stops on fixedgl at a call fixedgl does not provide (exit status 3)."""
 
 
 def _programs() -> list[Path]:
@@ -63,8 +71,11 @@ def _programs() -> list[Path]:
 
 
 def _param(program: Path) -> pytest.param:
-    reason = FRAME_XFAILS.get(program.stem)
-    marks = [pytest.mark.xfail(strict=True, raises=FrameMismatch, reason=reason)] if reason else []
+    marks = []
+    if program.stem in FRAME_XFAILS:
+        marks.append(pytest.mark.xfail(strict=True, raises=FrameMismatch, reason=FRAME_XFAILS[program.stem]))
+    if program.stem in RUN_XFAILS:
+        marks.append(pytest.mark.xfail(strict=True, raises=ProgramCannotRun, reason=RUN_XFAILS[program.stem]))
     return pytest.param(program, id=f"{program.parent.name}/{program.stem}", marks=marks)
 
 
@@ -73,7 +84,7 @@ PROGRAMS = _programs()
 
 def test_every_xfail_names_a_corpus_program() -> None:
     stems = {program.stem for program in PROGRAMS}
-    assert set(FRAME_XFAILS) | BLANK_BY_DESIGN <= stems
+    assert set(FRAME_XFAILS) | set(RUN_XFAILS) | BLANK_BY_DESIGN <= stems
 
 
 @pytest.mark.parametrize("program", [_param(program) for program in PROGRAMS])
@@ -85,6 +96,8 @@ def test_corpus_frame_matches_mesa(program: Path, tmp_path: Path) -> None:
     except subprocess.CalledProcessError as error:
         mesa_side.finish(wait=0)
         tail = "\n".join((error.stdout.decode() + error.stderr.decode()).strip().splitlines()[-12:])
+        if error.returncode == 3:  # the runner's "calls X, which fixedgl does not provide yet"
+            raise ProgramCannotRun(f"{program.name} stops at a call fixedgl lacks:\n{tail}") from None
         pytest.fail(f"{program.name} does not run on fixedgl (exit status {error.returncode}):\n{tail}")
     except BaseException:
         mesa_side.finish(wait=0)
