@@ -17,6 +17,7 @@ from compat_tests.scenes.glu_tess import (
     RECT_WITH_HOLE,
     STAR,
     WINDING_SHAPES,
+    random_contours,
     recording_tess,
     summary,
     tessellate,
@@ -322,3 +323,29 @@ def test_polygon_in_another_plane_and_large_polygons() -> None:
     wiggly = [[(r * math.cos(k * math.pi / 150), r * math.sin(k * math.pi / 150), 0.0)
                for k, r in enumerate(radius)]]
     assert_covers_exactly(wiggly, "GLU_TESS_WINDING_ODD", run(wiggly), count=20)
+
+
+# Several contours (one may take libGLU's fan fast path, which trusts the fan) with a nonzero
+# summed area (with zero, the side libGLU looks from is its computed normal's).
+GRID_SEEDS = [s for s in range(200) if len(random_contours(s)) > 1 and signed_area2(random_contours(s))][:16]
+
+
+@pytest.mark.parametrize("seed", GRID_SEEDS)
+def test_grid_polygons_region_flags_and_outline_agree(seed: int) -> None:
+    """Integer-grid polygons (shared vertices, collinear and overlapping edges): the region is the
+    winding rule's, the edges flagged as boundary and the boundary loops have the region's length
+    and area."""
+    contours = random_contours(seed)
+    for rule in RULES:
+        filled = run(contours, rule)
+        grid = [(x + 0.1372, y + 0.2913) for x in range(-1, 8) for y in range(-1, 8)]
+        side = 1 if signed_area2(contours) > 0 else -1
+        tris = triangles_of(filled)
+        for point in grid:
+            assert covering(point, tris) == (1 if RULES[rule](side * winding_number(point, contours)) else 0)
+        flags = summary(run(contours, rule, edge_flags=True))
+        outline = summary(run(contours, rule, boundary=True))
+        area = summary(filled)["area"]
+        assert flags["area"] == pytest.approx(area, abs=1e-6)
+        assert outline["loop_area"] == pytest.approx(area, abs=1e-6)
+        assert flags["flagged_length"] == pytest.approx(outline["loop_length"], abs=1e-6)

@@ -380,3 +380,35 @@ def glu_tess_errors(gl: GLModule) -> Any:
 
     step("delete_inside_contour", delete_inside_contour)
     return out
+
+
+def random_contours(seed: int) -> list[Contour]:
+    """One to three contours of 3 to 7 vertices on a 7 x 7 integer grid: crossings, shared
+    vertices, collinear and overlapping edges, repeated points."""
+    import random
+
+    rng = random.Random(seed)
+    return [[(float(rng.randint(0, 6)), float(rng.randint(0, 6)), 0.0) for _ in range(rng.randint(3, 7))]
+            for _ in range(rng.randint(1, 3))]
+
+
+@scene(abs_tol=2e-3)  # COMBINE's coordinates carry libGLU's float32 weights, rounded to 3 places
+def glu_tess_random_grid_polygons(gl: GLModule) -> Any:
+    """Seeded random polygons on an integer grid, every winding rule: area, orientation, the
+    outline's length and area, and the distinct intersection points other than the input
+    vertices. Left out, as the sweep's order decides them: how many times COMBINE is called at one
+    place (where three edges cross, libGLU makes two vertices and merges them; where an edge runs
+    through a vertex it may make an intersection there and merge it with the vertex, fixedgl just
+    splits the edge) and the number of loops (where the outline touches itself at a vertex, libGLU
+    may run on through it as one loop or close two: 3 of these 200 outlines)."""
+    out: dict[str, Any] = {}
+    for seed in range(40):
+        contours = random_contours(seed)
+        given = {tuple(round(c, 3) for c in vertex) for contour in contours for vertex in contour}
+        for rule in RULES:
+            for options in ({}, {"boundary": True}):
+                result = _run(gl, contours, rule, **options)
+                result["combined"] = sorted({tuple(p) for p in result["combined"]} - given)
+                result.pop("loops")
+                out[f"{seed}/{rule}/{bool(options)}"] = result
+    return out

@@ -426,11 +426,14 @@ def _clip_ears(pts: list[Point], ring: list[int]) -> list[tuple[int, int, int]]:
         n = len(ring)
         k %= n
         a, b, c = ring[k - 1], ring[k], ring[(k + 1) % n]
-        turn = orient(pts[a], pts[b], pts[c])
-        if turn == 0 or (turn > 0 and _is_ear(pts, ring, k)):
+        pa, pb, pc = pts[a], pts[b], pts[c]
+        turn = orient(pa, pb, pc)
+        spike = turn == 0 and not _between(pa, pc, pb)
+        if spike or (turn > 0 and _is_ear(pts, ring, k)):
             if turn > 0:
                 triangles.append((a, b, c))
-            # (A straight corner or a spike is dropped: the region stays the same.)
+            # (A spike, where a bridge comes back, has no area: it is dropped. A straight corner
+            # stays, for its vertex and its edges' flags, until a neighbour's ear takes it.)
             del ring[k]
             k = max(k - 1, 0)
             misses = 0
