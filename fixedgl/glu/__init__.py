@@ -5,6 +5,8 @@
 * :mod:`fixedgl.glu.quadrics`: quadric objects, gluSphere, gluCylinder, gluDisk, gluPartialDisk
   (libGLU's ``quad.c``, the same GL calls with the same float arithmetic).
 * :mod:`fixedgl.glu.strings`: gluErrorString, gluGetString, gluCheckExtension.
+* :mod:`fixedgl.glu.tessellator`: gluNewTess, gluTessCallback, gluTessVertex & co. (libGLU's
+  ``tess.c`` interface and fast path, its regions computed by :mod:`fixedgl.glu.tess_regions`).
 * :mod:`fixedgl.glu.recording`: :class:`~fixedgl.glu.recording.Recorder`, a stand-in GL module
   that records the calls GLU makes.
 
