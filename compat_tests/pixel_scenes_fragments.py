@@ -493,3 +493,48 @@ def fog_and_pixel_rectangles(gl: GLModule) -> None:
     gl.glColor3f(0.9, 0.2, 0.1)
     gl.glRasterPos2i(4, 70)
     gl.glBitmap(8, 8, 0.0, 0.0, 0.0, 0.0, bytes([0xFF] * 8))
+
+
+@pixel_scene()
+def fog_coordinates_per_vertex(gl: GLModule) -> None:
+    """glFogCoord between vertices and the fog coordinate array: the coordinate is interpolated
+    across each primitive (quads from -6 to +6: Mesa takes |c| per vertex), smooth-shaded
+    triangles with a coordinate per vertex (drawn from a display list), lines and points from the
+    array."""
+    clear(gl, (0.0, 0.0, 0.0, 1.0))
+    ortho(gl)
+    gl.glFogfv(gl.GL_FOG_COLOR, FOG_COLOR)
+    gl.glFogi(gl.GL_FOG_COORD_SRC, gl.GL_FOG_COORD)
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, 0.0)
+    gl.glFogf(gl.GL_FOG_END, 8.0)
+    gl.glColor3f(0.9, 0.2, 0.1)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y, c in ((4, 4, -6.0), (124, 4, 6.0), (124, 30, 6.0), (4, 30, -6.0)):
+        gl.glFogCoordf(c)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    triangles = gl.glGenLists(1)
+    gl.glNewList(triangles, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for x, y, c in ((4, 36, 0.0), (60, 36, 8.0), (30, 76, 3.0),
+                    (64, 36, 1.0), (124, 36, 7.0), (94, 76, 10.0)):
+        gl.glFogCoordf(c)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glEndList()
+    gl.glFogCoordf(0.0)
+    gl.glCallList(triangles)
+    vertices = np.array([[4, 84], [124, 100], [4, 110], [124, 124]], dtype=np.float32)
+    coords = np.array([0.0, 8.0, 8.0, 0.0], dtype=np.float32)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_FOG_COORD_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, vertices)
+    gl.glFogCoordPointer(gl.GL_FLOAT, 0, coords)
+    gl.glLineWidth(3.0)
+    gl.glDrawArrays(gl.GL_LINES, 0, 4)
+    gl.glPointSize(6.0)
+    gl.glDrawArrays(gl.GL_POINTS, 0, 4)
+    gl.glDisableClientState(gl.GL_FOG_COORD_ARRAY)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)

@@ -131,5 +131,5 @@ def test_without_a_stencil_buffer_the_stencil_test_passes():
 ])
 def test_fog_factors_follow_the_spec(mode, c, expected):
     """GL 2.1 equations 3.24-3.26 with start 2, end 10, density 0.3."""
-    state = fog.Fog(mode, 0.3, 2.0, 10.0, (0.0, 0.0, 0.0, 0.0), True, 0.0)
+    state = fog.Fog(mode, 0.3, 2.0, 10.0, (0.0, 0.0, 0.0, 0.0))
     assert fog.factors(state, np.array([c])) == pytest.approx([expected], abs=1e-6)

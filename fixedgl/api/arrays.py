@@ -8,8 +8,8 @@ that buffer (None, an int, a ctypes c_void_p, as PyOpenGL passes one); with one 
 GL_ELEMENT_ARRAY_BUFFER, glDrawElements' indices are. A draw reads the enabled arrays for all its
 vertices at once and runs them through the pipeline as one batch. Inside a display list being
 compiled the arrays are read at compile time, as GL specifies, and the list keeps the vertices.
-The fog coordinate and index arrays are state (and set the current values through
-glArrayElement); vertices do not carry them to the pipeline.
+The fog coordinate array gives each vertex its fog coordinate; the index array is state (and
+sets the current index through glArrayElement), as in an RGBA visual.
 """
 
 from __future__ import annotations
@@ -208,6 +208,7 @@ def array_batch(ctx: Context, mode: int, indices: np.ndarray) -> VertexBatch:
     if arrays.secondary_color.readable:
         secondary = np.ones((count, 4))
         secondary[:, :3] = arrays.secondary_color.read(indices)[:, :3]
+    fog = arrays.fog_coord.read(indices)[:, 0].astype(np.float64) if arrays.fog_coord.readable else None
     edge = (arrays.edge_flag.read(indices)[:, 0] != 0 if arrays.edge_flag.readable
             else np.full(count, current.edge_flag))
     return VertexBatch(
@@ -220,6 +221,7 @@ def array_batch(ctx: Context, mode: int, indices: np.ndarray) -> VertexBatch:
         else attribute(texcoord, current.texture_coords, 4),
         edge_flags=edge,
         secondary_colors=secondary,
+        fog_coords=fog,
     )
 
 
@@ -371,6 +373,8 @@ def replay_element(ctx: Context, changes: dict[str, Any], color: tuple[float, ..
         ctx.current = ctx.current._replace(**changes)
         if "secondary_color" in changes and ctx.immediate is not None:
             ctx.immediate.secondary_varies = True
+        if "fog_coord" in changes and ctx.immediate is not None:
+            ctx.immediate.fog_varies = True
     if color is not None:
         ctx.set_current_color(color)  # type: ignore[arg-type]
     if position is not None and ctx.immediate is not None:

@@ -76,7 +76,10 @@ def _store_secondary_color(ctx: Context, rgb: tuple[float, ...]) -> None:
 
 
 def _store_fog_coord(ctx: Context, coord: tuple[float, ...]) -> None:
+    """Inside glBegin/glEnd the primitive then carries a fog coordinate per vertex."""
     ctx.current = ctx.current._replace(fog_coord=coord[0])
+    if ctx.immediate is not None:
+        ctx.immediate.fog_varies = True
 
 
 def _store_index(ctx: Context, index: tuple[float, ...]) -> None:

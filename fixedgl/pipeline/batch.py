@@ -22,7 +22,8 @@ class VertexBatch:
 
     ``secondary_colors``: (N, 4) per-vertex secondary colors (glSecondaryColor between glBegin and
     glEnd, or the secondary color array), which GL_COLOR_SUM adds when lighting is off; None: the
-    current secondary color for every vertex.
+    current secondary color for every vertex. ``fog_coords``: (N,) per-vertex fog coordinates
+    (glFogCoord between glBegin and glEnd, or the fog coordinate array); None: the current one.
 
     ``static``: the batch is immutable geometry (recorded in a display list), so its lit colors
     can be reused while the state they depend on is unchanged (:mod:`fixedgl.pipeline.reuse`);
@@ -39,6 +40,7 @@ class VertexBatch:
     material_runs: list[tuple[int, MaterialState, MaterialState]] = field(default_factory=list)
     runs: tuple[tuple[int, int, int], ...] = ()
     secondary_colors: np.ndarray | None = None
+    fog_coords: np.ndarray | None = None
     static: bool = False
     source: Any = None
 
@@ -48,7 +50,7 @@ class VertexBatch:
     def freeze(self) -> VertexBatch:
         """Mark the batch static (immutable geometry) and its arrays read-only."""
         for values in (self.positions, self.normals, self.colors, self.texcoords, self.edge_flags,
-                       self.secondary_colors):
+                       self.secondary_colors, self.fog_coords):
             if values is not None:
                 values.flags.writeable = False
         self.static = True
@@ -56,7 +58,7 @@ class VertexBatch:
 
 
 PER_VERTEX_ARRAYS = ("positions", "normals", "colors", "texcoords", "edge_flags")
-OPTIONAL_PER_VERTEX_ARRAYS = ("secondary_colors",)
+OPTIONAL_PER_VERTEX_ARRAYS = ("secondary_colors", "fog_coords")
 
 
 def merge_batches(parts: list[VertexBatch]) -> VertexBatch | None:
@@ -87,6 +89,7 @@ class ImmediateBatch:
         self.attributes: list[CurrentState] = []
         self.material_runs: list[tuple[int, MaterialState, MaterialState]] = []
         self.secondary_varies = False  # glSecondaryColor was called inside the primitive
+        self.fog_varies = False  # glFogCoord was called inside the primitive
 
     def add_vertex(self, position: tuple[float, float, float, float], current: CurrentState) -> None:
         self.positions.append(position)
@@ -115,6 +118,8 @@ class ImmediateBatch:
             material_runs=[r for r in runs if r[0] < count],
             secondary_colors=np.array([a.secondary_color for a in attributes],
                                       dtype=np.float64).reshape(count, 4) if self.secondary_varies else None,
+            fog_coords=np.array([a.fog_coord for a in attributes],
+                                dtype=np.float64).reshape(count) if self.fog_varies else None,
         )
 
 
@@ -124,7 +129,7 @@ class WindowPrimitives:
 
     ``window`` holds x, y, z in window coordinates and the clip w (for perspective-correct
     interpolation); colors are the ones selected for each primitive (facing, flat shading).
-    ``eye``: the vertices' eye coordinates (M, k, 4), given when fog needs them; ``front_facing``:
+    ``fog``: each vertex's fog coordinate (M, k, 1), given with fog enabled; ``front_facing``:
     (M,) whether each primitive is front facing (None: all are, as points and lines are).
     """
 
@@ -133,7 +138,7 @@ class WindowPrimitives:
     primary: np.ndarray
     secondary: np.ndarray
     texcoords: np.ndarray
-    eye: np.ndarray | None = None
+    fog: np.ndarray | None = None
     front_facing: np.ndarray | None = None
 
 

@@ -22,7 +22,7 @@ from fixedgl.pipeline.vertices import (
     BACK_SECONDARY,
     CLIP,
     COLORS,
-    EYE,
+    FOG,
     FRONT,
     FRONT_SECONDARY,
     TEXCOORD,
@@ -38,7 +38,7 @@ from fixedgl.raster import offset
 class Emitted:
     """Primitives ready for the sink, (M, k, ...) arrays; ``source`` orders them.
 
-    Fog's eye distances need the eye coordinates (given only with fog enabled).
+    Fog coordinates are given only with fog enabled.
     Triangles also carry their back-face colors (two-sided lighting, chosen once the facing of
     each emitted triangle is known), their boundary edges and whether they start a polygon.
     """
@@ -52,10 +52,10 @@ class Emitted:
     back_secondary: np.ndarray | None = None
     edges: np.ndarray | None = None  # (M, 3) bool
     starts: np.ndarray | None = None  # (M,) bool
-    eye: np.ndarray | None = None  # (M, k, 4) eye coordinates, when fog reads them
+    fog: np.ndarray | None = None  # (M, k, 1) fog coordinates, with fog enabled
 
     FIELDS = ("source", "window", "primary", "secondary", "texcoords", "back_primary", "back_secondary",
-              "edges", "starts", "eye")
+              "edges", "starts", "fog")
 
     def select(self, index: np.ndarray | slice) -> Emitted:
         return Emitted(*(None if getattr(self, f) is None else getattr(self, f)[index] for f in self.FIELDS))
@@ -149,7 +149,7 @@ def _from_vertices(ctx: Context, verts: Vertices, corners: np.ndarray, source: n
     back = face(2) if both_faces else (None, None)
     return Emitted(source, verts.window[corners] if window is None else window, *front,
                    _gather(verts.texcoords, corners), *back,
-                   eye=verts.eye[corners] if ctx.enabled[gl.GL_FOG] else None)
+                   fog=_gather(verts.fog, corners) if ctx.enabled[gl.GL_FOG] else None)
 
 
 def _from_rows(ctx: Context, pieces: list[np.ndarray], source: list[int],
@@ -162,7 +162,7 @@ def _from_rows(ctx: Context, pieces: list[np.ndarray], source: list[int],
     back = (rows[:, :, BACK], rows[:, :, BACK_SECONDARY]) if both_faces else (None, None)
     return Emitted(np.array(source), window_coordinates(ctx, rows[:, :, CLIP]), rows[:, :, FRONT],
                    rows[:, :, FRONT_SECONDARY], rows[:, :, TEXCOORD], *back,
-                   eye=rows[:, :, EYE] if ctx.enabled[gl.GL_FOG] else None)
+                   fog=rows[:, :, FOG] if ctx.enabled[gl.GL_FOG] else None)
 
 
 def _clip_rows(ctx: Context, verts: Vertices, corners: np.ndarray,
@@ -262,7 +262,7 @@ def _triangles(ctx: Context, verts: Vertices, found: assembly.Triangles, edge_fl
 
 def _corner(one: Emitted, corners: list[int]) -> Emitted:
     return Emitted(one.source, one.window[:, corners], one.primary[:, corners], one.secondary[:, corners],
-                   one.texcoords[:, corners], eye=None if one.eye is None else one.eye[:, corners])
+                   one.texcoords[:, corners], fog=None if one.fog is None else one.fog[:, corners])
 
 
 def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, starts_polygon: bool,
@@ -324,4 +324,4 @@ def _emit(ctx: Context, kind: str, out: Emitted | None, front_facing: np.ndarray
         note_hit(ctx, out.window[:, :, 2])
     elif ctx.raster is not None and not ctx.enabled[gl.GL_RASTERIZER_DISCARD]:
         ctx.raster.draw(WindowPrimitives(kind, out.window, out.primary, out.secondary, out.texcoords,
-                                         eye=out.eye, front_facing=front_facing))
+                                         fog=out.fog, front_facing=front_facing))

@@ -23,7 +23,8 @@ BACK = slice(16, 20)
 BACK_SECONDARY = slice(20, 24)
 COLORS = slice(8, 24)
 TEXCOORD = slice(24, 28)
-ROW_WIDTH = 28
+FOG = slice(28, 29)
+ROW_WIDTH = 29
 UNUSABLE = 1 << 30  # outcode bit of a vertex no primitive can use
 
 # Each view-volume plane as coefficients of clip (x, y, z, w), inside where the dot is >= 0,
@@ -46,12 +47,13 @@ class Vertices:
     colors: np.ndarray  # (N, 4, 4) float32
     texcoords: np.ndarray  # (N, 4)
     outcodes: np.ndarray  # (N,) bit p set: outside plane p
+    fog: np.ndarray  # (N, 1) the fog coordinate (zeros with fog disabled)
     secondary_varies: bool = False  # per-vertex secondary colors (else one for the whole batch)
 
     def rows(self, index: np.ndarray) -> np.ndarray:
         """Attribute rows of the vertices ``index`` (any shape), for clipping."""
         parts = (self.clip[index], self.eye[index], self.colors[index].reshape(*np.shape(index), 16),
-                 self.texcoords[index])
+                 self.texcoords[index], self.fog[index])
         return np.concatenate(parts, axis=-1).astype(np.float64)
 
 
@@ -79,6 +81,21 @@ def window_coordinates(ctx: Context, clip: np.ndarray) -> np.ndarray:
         window[..., 2] = clip[..., 2] * inverse_w * ((v.far - v.near) / 2.0) + (v.far + v.near) / 2.0
     window[..., 3] = w
     return window
+
+
+def fog_coordinates(ctx: Context, batch: VertexBatch, eye: np.ndarray) -> np.ndarray:
+    """(N, 1) each vertex's fog coordinate, as llvmpipe's fixed-function vertex shader computes
+    it: |z_eye| for GL_FRAGMENT_DEPTH (Mesa's GL_EYE_PLANE_ABSOLUTE_NV), else the absolute value
+    of the vertex's fog coordinate (glFogCoord, the fog coordinate array). A constant broadcast
+    (no copy) when every vertex has the same; zeros with fog disabled."""
+    count = len(batch)
+    if not ctx.enabled[gl.GL_FOG]:
+        return np.broadcast_to(np.zeros((1, 1)), (count, 1))
+    if ctx.fog.coord_src == gl.GL_FRAGMENT_DEPTH:
+        return np.abs(eye[:, 2:3])
+    if batch.fog_coords is not None:
+        return np.abs(batch.fog_coords).reshape(count, 1)
+    return np.broadcast_to(np.full((1, 1), abs(ctx.current.fog_coord)), (count, 1))
 
 
 def light_batch(ctx: Context, batch: VertexBatch, eye: np.ndarray, precision: str = "float32") -> np.ndarray:
@@ -123,4 +140,5 @@ def process_vertices(ctx: Context, batch: VertexBatch, user_planes: list[np.ndar
     unusable = ~np.all(np.isfinite(clip), axis=1) | ((outcodes == 0) & (clip[:, 3] == 0))
     outcodes[unusable] = UNUSABLE
     secondary_varies = batch.secondary_colors is not None and not ctx.enabled[gl.GL_LIGHTING]
-    return Vertices(clip, eye, window_coordinates(ctx, clip), colors, texcoords, outcodes, secondary_varies)
+    return Vertices(clip, eye, window_coordinates(ctx, clip), colors, texcoords, outcodes,
+                    fog_coordinates(ctx, batch, eye), secondary_varies)

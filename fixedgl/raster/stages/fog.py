@@ -6,10 +6,9 @@ unchanged).
     GL_EXP:    f = exp(-density * c)
     GL_EXP2:   f = exp(-(density * c)^2)
 
-c is, with GL_FOG_COORD_SRC = GL_FRAGMENT_DEPTH, the eye-space distance approximated as Mesa
-does (the absolute eye z, GL_EYE_PLANE_ABSOLUTE_NV), computed per vertex and interpolated
-perspective-correctly as llvmpipe's fixed-function shaders do; with GL_FOG_COORD, the current
-fog coordinate (per-vertex fog coordinates are not carried through the pipeline yet)."""
+c is computed per vertex (:func:`fixedgl.pipeline.vertices.fog_coordinates`: |z_eye| for
+GL_FRAGMENT_DEPTH, |fog coordinate| for GL_FOG_COORD, as llvmpipe's fixed-function vertex shader
+does) and interpolated perspective-correctly to the fragment."""
 
 from __future__ import annotations
 
@@ -33,29 +32,20 @@ class Fog:
     start: float
     end: float
     color: tuple[float, float, float, float]
-    from_depth: bool  # GL_FRAGMENT_DEPTH (else GL_FOG_COORD)
-    coord: float  # the current fog coordinate, for GL_FOG_COORD
 
 
 def snapshot(ctx: Context) -> Fog | None:
     if not ctx.enabled[gl.GL_FOG]:
         return None
     fog = ctx.fog
-    return Fog(fog.mode, fog.density, fog.start, fog.end, fog.color, fog.coord_src == gl.GL_FRAGMENT_DEPTH,
-               float(ctx.current.fog_coord))
+    return Fog(fog.mode, fog.density, fog.start, fog.end, fog.color)
 
 
-def needs_eye(state: Fog | None) -> bool:
-    """Whether the stage reads the vertices' eye coordinates."""
-    return state is not None and state.from_depth
-
-
-def coordinates(state: Fog, fragments: Fragments, primitives: WindowPrimitives) -> np.ndarray:
-    """Each fragment's fog coordinate c, (n,) float32."""
-    if state.from_depth and primitives.eye is not None:
-        per_vertex = np.abs(primitives.eye[..., 2:3])
-    else:
-        per_vertex = np.broadcast_to(np.float64(abs(state.coord)), (*primitives.window.shape[:2], 1))
+def coordinates(fragments: Fragments, primitives: WindowPrimitives) -> np.ndarray:
+    """Each fragment's fog coordinate c, (n,) float32 (0 where the primitives carry none)."""
+    per_vertex = primitives.fog
+    if per_vertex is None:
+        per_vertex = np.broadcast_to(np.zeros(1), (*primitives.window.shape[:2], 1))
     return interpolate(fragments, per_vertex)[:, 0].astype(np.float32)
 
 
@@ -74,7 +64,7 @@ def factors(state: Fog, c: np.ndarray) -> np.ndarray:
 
 
 def apply(state: Fog, fragments: Fragments, primitives: WindowPrimitives, colors: np.ndarray) -> np.ndarray:
-    f = factors(state, coordinates(state, fragments, primitives))[:, None]
+    f = factors(state, coordinates(fragments, primitives))[:, None]
     fog_color = np.asarray(state.color[:3], dtype=np.float32)
     out = colors.copy()
     out[:, :3] = f * colors[:, :3] + (np.float32(1.0) - f) * fog_color
