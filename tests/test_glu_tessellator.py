@@ -300,17 +300,24 @@ def test_old_interface_and_numpy_ctypes_locations() -> None:
     import ctypes
 
     import numpy as np
-    vertices: list[Any] = []
-    tess = glu.gluNewTess()
-    glu.gluTessCallback(tess, glu.GLU_VERTEX, vertices.append)
+    calls: list[Any] = []
+    tess = recording_tess(glu, calls)
+    glu.gluTessCallback(tess, glu.GLU_VERTEX, lambda k: calls.append(["vertex", k]))
     glu.gluBeginPolygon(tess)
-    for k, v in enumerate([(0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]):
+    outer = [(0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0)]
+    inner = [(2, 2, 0), (2, 8, 0), (8, 8, 0), (8, 2, 0)]
+    for k, v in enumerate(outer):
         glu.gluTessVertex(tess, np.array(v, dtype=np.float32), k)
     glu.gluNextContour(tess, glu.GLU_INTERIOR)
-    for k, v in enumerate([(2, 2, 0), (2, 8, 0), (8, 8, 0), (8, 2, 0)]):
+    for k, v in enumerate(inner):
         glu.gluTessVertex(tess, (ctypes.c_double * 3)(*v), 4 + k)
     glu.gluEndPolygon(tess)
-    assert set(vertices) == set(range(8)) and len(vertices) == 24  # 8 triangles around the hole
+    corners = outer + inner
+    tris = [tuple(corners[k] for k in t) for t in triangles_of(calls)]
+    assert {c[1] for c in calls if c[0] == "vertex"} == set(range(8))
+    assert len(tris) == 8  # the square ring: 8 vertices, one hole
+    assert sum(0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
+               for a, b, c in tris) == 64
 
 
 def test_polygon_in_another_plane_and_large_polygons() -> None:

@@ -12,9 +12,10 @@ calls back with triangles covering the part of the plane the winding rule select
   as libGLU's fast path sends it, one GL_TRIANGLE_FAN (GL_TRIANGLES for a triangle, GL_LINE_LOOP
   with GLU_TESS_BOUNDARY_ONLY) in the same vertex order;
 * anything else goes through :mod:`fixedgl.glu.tess_regions` (exact arithmetic: intersections,
-  winding numbers, ear clipping). The triangles cover the same region as libGLU's, but libGLU's
-  sweep-line triangulation differs: fixedgl sends GL_TRIANGLES where libGLU sends fans and strips,
-  and its triangles and the order of COMBINE calls differ from libGLU's;
+  winding numbers, ear clipping) and is grouped into fans, strips and lone triangles as libGLU's
+  ``render.c`` groups them (:mod:`fixedgl.glu.tess_render`). The triangles cover the same region
+  as libGLU's, but they are not libGLU's sweep-line triangles, so the primitives, the colors a
+  smooth-shaded polygon interpolates inside, and the order of COMBINE calls differ;
 * with an edge-flag callback everything is GL_TRIANGLES and the flag (called when it changes,
   before the vertex starting the edge) is true on the region's boundary; with
   GLU_TESS_BOUNDARY_ONLY the region's boundary loops are GL_LINE_LOOPs (holes clockwise);
@@ -40,11 +41,13 @@ from fixedgl import constants as gl
 from fixedgl import convert
 from fixedgl.glu import constants as glu
 from fixedgl.glu.tess_regions import make_region
+from fixedgl.glu.tess_render import group
 
 _DORMANT, _IN_POLYGON, _IN_CONTOUR = 0, 1, 2
 MAX_COORD = 1.0e150
 _CACHE_SIZE = 100  # libGLU keeps up to this many vertices of a lone contour for its fast path
 
+_MODES = {"fan": gl.GL_TRIANGLE_FAN, "strip": gl.GL_TRIANGLE_STRIP, "triangles": gl.GL_TRIANGLES}
 _RULES = {
     glu.GLU_TESS_WINDING_ODD: "odd", glu.GLU_TESS_WINDING_NONZERO: "nonzero",
     glu.GLU_TESS_WINDING_POSITIVE: "positive", glu.GLU_TESS_WINDING_NEGATIVE: "negative",
@@ -204,7 +207,7 @@ class GLUtesselator:
                 data = None
             merged.append(_Vertex(coords, data))  # type: ignore[arg-type]
 
-        region, _ = make_region(points, loops, _RULES[self.winding_rule], intersection)
+        region, exact = make_region(points, loops, _RULES[self.winding_rule], intersection)
         if fatal:
             return
         if self.boundary_only:
@@ -215,6 +218,13 @@ class GLUtesselator:
                 self._call("end")
             return
         if not region.triangles:
+            return
+        if not flag_boundary:
+            for kind, indices in group(exact, region.triangles):
+                self._call("begin", int(_MODES[kind]))
+                for k in indices:
+                    self._call("vertex", merged[k].data)
+                self._call("end")
             return
         self._call("begin", int(gl.GL_TRIANGLES))
         edge_state: bool | None = None
