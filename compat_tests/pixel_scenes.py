@@ -965,9 +965,6 @@ def textured_pixel_rectangles(gl: GLModule) -> None:
             gl.glBitmap(8, 13, 0.0, 0.0, 11.0, 0.0, GLYPH_A)
 
 
-# The fragment stages' scenes (fog, stencil, polygon offset) register here too.
-from compat_tests import pixel_scenes_fragments  # noqa: E402, F401
-
-
-# The GLU tessellator's scenes (the Red Book's tess.c and tesswind.c) register here too.
-from compat_tests import pixel_scenes_tess  # noqa: E402, F401
+# Scenes of other modules register here too: the fragment stages' (fog, stencil, polygon offset)
+# and the GLU tessellator's (the Red Book's tess.c and tesswind.c).
+from compat_tests import pixel_scenes_fragments, pixel_scenes_tess  # noqa: E402, F401
