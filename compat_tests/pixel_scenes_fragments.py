@@ -538,3 +538,39 @@ def fog_coordinates_per_vertex(gl: GLModule) -> None:
     gl.glDrawArrays(gl.GL_POINTS, 0, 4)
     gl.glDisableClientState(gl.GL_FOG_COORD_ARRAY)
     gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
+@pixel_scene()
+def fragment_stages_from_a_display_list(gl: GLModule) -> None:
+    """Fog, stencil and polygon offset state set inside a compiled display list takes effect when
+    the list is called, not when it is compiled: the list marks the stencil buffer, sets fog and
+    an offset, and draws; the frame is drawn after glCallList with the state the list left."""
+    _clear_all(gl)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, 128, 0, 128, -10, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    scene_list = gl.glGenLists(1)
+    gl.glNewList(scene_list, gl.GL_COMPILE)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+    gl.glColorMask(False, False, False, False)
+    _diamond(gl, 64, 64, 50)
+    gl.glColorMask(True, True, True, True)
+    gl.glStencilFunc(gl.GL_EQUAL, 1, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, 0.0)
+    gl.glFogf(gl.GL_FOG_END, 10.0)
+    gl.glFogfv(gl.GL_FOG_COLOR, FOG_COLOR)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glPolygonOffset(0.0, -2500000.0)  # window z moved by -0.298
+    gl.glEndList()
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    flat_quad(gl, 0, 0, 128, 128, (0.2, 0.2, 0.9, 1.0))  # compiling changed nothing: drawn everywhere
+    gl.glCallList(scene_list)
+    gl.glTranslatef(0.0, 0.0, -5.0)  # window z 0.75, behind the first quad's 0.5 but for the offset
+    flat_quad(gl, 0, 0, 128, 128, (0.9, 0.2, 0.1, 1.0))  # inside the diamond, fogged halfway
