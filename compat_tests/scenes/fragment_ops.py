@@ -78,6 +78,13 @@ def polygon_offset_fill(gl: GLModule) -> dict[str, Any]:
             gl.glPolygonOffset(factor, units)
             _slanted_quad(gl, z0, z1, along_y)
             out[f"{label}, {'on' if enabled else 'off'}"] = _depths(gl, PROBES)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glDepthRange(0.25, 0.75)  # the offset depth against a narrower depth range
+    for label, units in (("up", 1e7), ("down", -1e7), ("a little", 1000.0)):
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+        gl.glPolygonOffset(0.0, units)
+        _slanted_quad(gl, 0.0, 0.0)
+        out[f"depth range 0.25-0.75, {label}"] = _depths(gl, PROBES)
     out["error"] = gl.glGetError()
     return out
 
