@@ -49,6 +49,7 @@ MODULES = {
     "OpenGL.GL.pointers": "fixedgl.GL",
     "OpenGL.GLU.projection": "fixedgl.GLU",  # PyOpenGL's GLU and GLUT submodules: fixedgl's
     "OpenGL.GLU.quadrics": "fixedgl.GLU",    # modules have all their names
+    "OpenGL.GLU.tess": "fixedgl.GLU",
     "OpenGL.GLUT.fonts": "fixedgl.GLUT",
     "OpenGL.GLUT.freeglut": "fixedgl.GLUT",
     "OpenGL.GLUT.special": "fixedgl.GLUT",
@@ -65,7 +66,6 @@ NOT_PROVIDED = {
     "OpenGL.GL.shaders": "GLSL shaders are not part of fixedgl, which implements the fixed-function "
                          "pipeline (GL 1.0-1.5)",
     "OpenGL.GL.framebufferobjects": "framebuffer objects (GL 3.0) are not part of fixedgl",
-    "OpenGL.GLU.tess": "the GLU tessellator is not implemented",
     "OpenGL.GLU.glunurbs": "GLU NURBS are not implemented",
     "OpenGL.raw": "PyOpenGL's raw ctypes bindings have no stand-in; OpenGL.GL has every function",
 }

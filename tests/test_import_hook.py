@@ -241,13 +241,21 @@ def test_extension_modules_import_in_every_style(hook):
     ("OpenGL.GL.NV.fence", "fixedgl does not provide OpenGL.GL.NV;"),  # the vendor package already
     ("OpenGL.GL.VERSION.GL_3_0", "fixedgl does not provide OpenGL.GL.VERSION.GL_3_0"),
     ("OpenGL.platform", "fixedgl does not provide OpenGL.platform"),
-    ("OpenGL.GLU.tess", "the GLU tessellator is not implemented"),
+    ("OpenGL.GLU.glunurbs", "GLU NURBS are not implemented"),
     ("OpenGL.raw.GL.VERSION.GL_1_1", "raw ctypes bindings have no stand-in"),
 ])
 def test_absent_modules_fail_at_import_naming_them(hook, module, why):
     with pytest.raises(ImportError, match=why) as raised:
         __import__(module)
     assert "OpenGL.GL.VERSION.GL_1_0 .. GL_2_1" in str(raised.value)  # what fixedgl covers
+
+
+def test_the_tessellator_module_is_glus(hook):
+    from OpenGL.GLU.tess import gluNewTess, gluTessVertex
+
+    import fixedgl.GLU
+
+    assert gluNewTess is fixedgl.GLU.gluNewTess and gluTessVertex is fixedgl.GLU.gluTessVertex
 
 
 def test_absent_package_attribute_is_named(hook):
