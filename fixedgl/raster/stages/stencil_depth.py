@@ -12,15 +12,33 @@ from fixedgl.raster.stages.depth import DepthTest
 from fixedgl.raster.stages.ordering import layers
 from fixedgl.raster.stages.stencil import Stencil, StencilFace
 
+FaceParts = list[tuple[StencilFace, np.ndarray | slice]]
 
-def _stencil_layer(face: StencilFace, stencil: np.ndarray, where: np.ndarray, depth_passed: np.ndarray,
-                   stencil_passed: np.ndarray) -> None:
-    """Update the stored indices at ``where`` (one fragment per pixel) by the face's operations."""
-    stored = stencil[where]
-    updated = np.where(~stencil_passed, face.operate(face.fail, stored),
-                       np.where(depth_passed, face.operate(face.depth_pass, stored),
-                                face.operate(face.depth_fail, stored)))
-    stencil[where] = updated
+
+def _faces(stencil: Stencil, front: np.ndarray | None) -> FaceParts:
+    """Each face's state and the fragments (of one layer) it applies to."""
+    if front is None or stencil.same_faces:
+        return [(stencil.front, slice(None))]
+    return [(stencil.front, np.flatnonzero(front)), (stencil.back, np.flatnonzero(~front))]
+
+
+def _stencil_test(faces: FaceParts, stored: np.ndarray) -> np.ndarray:
+    passed = np.zeros(len(stored), dtype=bool)
+    for face, part in faces:
+        passed[part] = face.passes(stored[part])
+    return passed
+
+
+def _stencil_update(faces: FaceParts, stored: np.ndarray, stencil_passed: np.ndarray,
+                    depth_passed: np.ndarray) -> np.ndarray:
+    """The stored indices after each fragment's operation: sfail, dpfail or dppass."""
+    updated = stored.copy()
+    for face, part in faces:
+        old = stored[part]
+        updated[part] = np.where(~stencil_passed[part], face.operate(face.fail, old),
+                                 np.where(depth_passed[part], face.operate(face.depth_pass, old),
+                                          face.operate(face.depth_fail, old)))
+    return updated
 
 
 def passing(stencil: Stencil | None, depth: DepthTest | None, framebuffer: Framebuffer, z: np.ndarray,
@@ -33,29 +51,19 @@ def passing(stencil: Stencil | None, depth: DepthTest | None, framebuffer: Frame
     passed_parts = []
     for layer in layers(pixels):
         where = pixels[layer]
-        ok = np.ones(len(layer), dtype=bool)
+        passed = np.ones(len(layer), dtype=bool)
         if stencil is not None:
             assert stencil_buffer is not None
+            faces = _faces(stencil, None if front is None else front[layer])
             stored = stencil_buffer[where]
-            if front is None or stencil.same_faces:
-                faces = [(stencil.front, slice(None))]
-            else:
-                facing = front[layer]
-                faces = [(stencil.front, np.flatnonzero(facing)), (stencil.back, np.flatnonzero(~facing))]
-            stencil_ok = np.zeros(len(layer), dtype=bool)
-            for face, part in faces:
-                stencil_ok[part] = face.passes(stored[part])
-            ok = stencil_ok
+            stencil_passed = passed = _stencil_test(faces, stored)
         if depth is not None:
             assert depth_buffer is not None and depth_values is not None
-            depth_ok = ok & depth_stage.passes(depth, depth_values[layer], depth_buffer[where])
+            passed = passed & depth_stage.passes(depth, depth_values[layer], depth_buffer[where])
             if depth.writes:
-                depth_buffer[where[depth_ok]] = depth_values[layer][depth_ok]
-        else:
-            depth_ok = ok
+                depth_buffer[where[passed]] = depth_values[layer][passed]
         if stencil is not None:
             assert stencil_buffer is not None
-            for face, part in faces:
-                _stencil_layer(face, stencil_buffer, where[part], depth_ok[part], stencil_ok[part])
-        passed_parts.append(layer[depth_ok])
+            stencil_buffer[where] = _stencil_update(faces, stored, stencil_passed, passed)
+        passed_parts.append(layer[passed])
     return np.sort(np.concatenate(passed_parts)) if passed_parts else np.zeros(0, dtype=np.intp)
