@@ -41,11 +41,10 @@ from fixedgl.lighting.geometry import (
 )
 from fixedgl.lighting.key import LightingKey, LightKey
 from fixedgl.lighting.materials import FaceMaterial
-from fixedgl.lighting.result import CONTRIBUTION_LIMIT, Lit, clamp_color
+from fixedgl.lighting.result import Lit, clamp_color
 from fixedgl.state import LightingState, LightState
 
 F32 = np.float32
-LIMIT = F32(CONTRIBUTION_LIMIT)
 
 
 @dataclass
