@@ -242,3 +242,34 @@ def occlusion_behind_stencil(gl: GLModule) -> dict[str, Any]:
         gl.glEndQuery(gl.GL_SAMPLES_PASSED)
         counts.append(int(gl.glGetQueryObjectuiv(query, gl.GL_QUERY_RESULT)))
     return {"counts": counts, "error": gl.glGetError()}
+
+
+@scene(name="fragment-ops-polygon-offset-feedback", width=SIZE, height=SIZE)
+def polygon_offset_feedback(gl: GLModule) -> dict[str, Any]:
+    """Feedback vertices of a slanted triangle under polygon offset, filled and in line and point
+    mode: Mesa moves them by the factor term only (its feedback has no depth buffer, so units move
+    nothing), and only for the modes whose enable is on."""
+    _ortho(gl)
+    out: dict[str, Any] = {}
+    cases = (("GL_FILL", "GL_POLYGON_OFFSET_FILL", 0.0, 100000.0),
+             ("GL_FILL", "GL_POLYGON_OFFSET_FILL", 2.0, 5.0),
+             ("GL_FILL", "GL_POLYGON_OFFSET_LINE", 2.0, 5.0),
+             ("GL_LINE", "GL_POLYGON_OFFSET_LINE", -1.0, 5.0),
+             ("GL_POINT", "GL_POLYGON_OFFSET_POINT", 1.0, 0.0),
+             ("GL_POINT", "GL_POLYGON_OFFSET_FILL", 1.0, 0.0))
+    for mode, enable, factor, units in cases:
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+        gl.glEnable(getattr(gl, enable))
+        gl.glPolygonOffset(factor, units)
+        gl.glFeedbackBuffer(100, gl.GL_3D)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for vertex in ((1.0, 1.0, 0.0), (30.0, 1.0, 0.5), (1.0, 30.0, 0.0)):
+            gl.glVertex3f(*vertex)
+        gl.glEnd()
+        records = gl.glRenderMode(gl.GL_RENDER)
+        gl.glDisable(getattr(gl, enable))
+        out[f"{mode} {enable} {factor} {units}"] = [[float(c) for c in vertex.vertex]
+                                                    for record in records for vertex in record[1:]]
+    out["error"] = gl.glGetError()
+    return out

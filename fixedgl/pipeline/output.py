@@ -265,6 +265,20 @@ def _corner(one: Emitted, corners: list[int]) -> Emitted:
                    one.texcoords[:, corners], fog=None if one.fog is None else one.fog[:, corners])
 
 
+def _offset(ctx: Context, mode: int, triangles: Emitted) -> Emitted:
+    """``triangles`` with their vertices moved by the polygon offset of ``mode``, for what does not
+    reach the rasterizer's per-fragment offset: the edges and vertices of unfilled polygons, and
+    feedback (:mod:`fixedgl.raster.offset`). Selection is not offset."""
+    polygon_offset = offset.snapshot(ctx, mode, feedback=ctx.render_mode == gl.GL_FEEDBACK)
+    if polygon_offset is None or ctx.render_mode == gl.GL_SELECT:
+        return triangles
+    moved = triangles.select(slice(None))
+    moved.window = moved.window.copy()
+    moved.window[..., 2] = offset.offset_z(moved.window[..., 2],
+                                           offset.depth_offsets(polygon_offset, moved.window)[:, None])
+    return moved
+
+
 def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, starts_polygon: bool,
                    front_facing: np.ndarray) -> None:
     """One triangle in GL_LINE or GL_POINT mode: its boundary edges c->a, a->b, b->c, or the
@@ -276,12 +290,7 @@ def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, sta
         return
     if starts_polygon and mode == gl.GL_LINE:
         ctx.feedback.line_reset_pending = True  # consumed by the next line record, wherever it is
-    polygon_offset = offset.snapshot(ctx, mode) if ctx.render_mode == gl.GL_RENDER else None
-    if polygon_offset is not None:  # on the vertices, before they become lines or points
-        one = one.select(slice(None))
-        one.window = one.window.copy()
-        moved = offset.depth_offsets(polygon_offset, one.window)[:, None]
-        one.window[..., 2] = offset.offset_z(one.window[..., 2], moved)
+    one = _offset(ctx, mode, one)  # on the vertices, before they become lines or points
     if mode == gl.GL_POINT:
         for corner in (0, 1, 2):
             if edges[corner]:
@@ -310,6 +319,8 @@ def _emit(ctx: Context, kind: str, out: Emitted | None, front_facing: np.ndarray
         if len(out.source) == 0:
             return
     if ctx.render_mode == gl.GL_FEEDBACK:
+        if kind == "triangles":
+            out = _offset(ctx, gl.GL_FILL, out)
         count, per_vertex = out.window.shape[:2]
         data = feedback_vertices(ctx, out.window.reshape(-1, 4), out.primary.reshape(-1, 4),
                                  out.texcoords.reshape(-1, 4)).reshape(count, per_vertex, -1)

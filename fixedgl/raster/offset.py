@@ -8,7 +8,8 @@ window-space vertices, in float32; r is twice the depth buffer's resolution, 2 /
 22.3: units 1 moves z by 2 of the 24-bit steps before float32 rounding). The offset z is the
 float32 sum, clamped to [0, 1]. Filled triangles get it per fragment (in the rasterizer); the
 edges and vertices of polygons in line and point mode get it per vertex, as Mesa's draw module
-offsets them before drawing lines and points.
+offsets them before drawing lines and points. Feedback vertices are offset too, by the factor
+term only, as Mesa's; selection hits are not.
 """
 
 from __future__ import annotations
@@ -36,13 +37,15 @@ class PolygonOffset:
     units: float
 
 
-def snapshot(ctx: Context, mode: int) -> PolygonOffset | None:
+def snapshot(ctx: Context, mode: int, feedback: bool = False) -> PolygonOffset | None:
     """The offset of polygons rasterized in ``mode`` (GL_FILL, GL_LINE or GL_POINT), or None:
-    its enable is off, or both factor and units are 0."""
+    its enable is off, or it is zero. ``feedback``: for feedback vertices, where Mesa's units
+    move nothing (its feedback runs through a draw module without a depth buffer: r = 0)."""
     polygon = ctx.polygon
-    if not ctx.enabled[MODE_ENABLES[mode]] or (polygon.offset_factor == 0 and polygon.offset_units == 0):
+    units = 0.0 if feedback else polygon.offset_units
+    if not ctx.enabled[MODE_ENABLES[mode]] or (polygon.offset_factor == 0 and units == 0):
         return None
-    return PolygonOffset(polygon.offset_factor, polygon.offset_units)
+    return PolygonOffset(polygon.offset_factor, units)
 
 
 def depth_offsets(state: PolygonOffset, window: np.ndarray) -> np.ndarray:
