@@ -555,7 +555,7 @@ def fragment_stages_from_a_display_list(gl: GLModule) -> None:
     gl.glNewList(scene_list, gl.GL_COMPILE)
     gl.glEnable(gl.GL_STENCIL_TEST)
     gl.glStencilFunc(gl.GL_ALWAYS, 1, 0xFF)
-    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_REPLACE)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_REPLACE, gl.GL_REPLACE)  # marked behind the first quad too
     gl.glColorMask(False, False, False, False)
     _diamond(gl, 64, 64, 50)
     gl.glColorMask(True, True, True, True)
