@@ -33,7 +33,6 @@ FRAME_XFAILS = {
     "anti": "line antialiasing (GL_LINE_SMOOTH coverage) is not drawn yet",
     "lines": "line stipple (GL_LINE_STIPPLE) is not drawn yet",
     "model": "line stipple (GL_LINE_STIPPLE) is not drawn yet",
-    "polys": "polygon stipple (GL_POLYGON_STIPPLE) is not drawn yet",
     "lesson22": "texture unit 1 (multitexture) is not drawn yet",
     "multitex": "texture unit 1 (multitexture) is not drawn yet",
     "texture3d": "3D textures (GL_TEXTURE_3D) are not drawn yet",

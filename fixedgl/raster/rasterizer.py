@@ -14,7 +14,7 @@ import numpy as np
 
 from fixedgl import constants as gl
 from fixedgl.pipeline.batch import WindowPrimitives
-from fixedgl.raster import lines, offset, points, stages, triangles
+from fixedgl.raster import lines, offset, points, stages, stipple, triangles
 from fixedgl.raster.framebuffer import Framebuffer, Rect
 from fixedgl.raster.stages import scissor
 
@@ -52,6 +52,9 @@ class Rasterizer:
                 offsets = offset.depth_offsets(polygon_offset, primitives.window)
                 for fragments in chunks:
                     fragments.z = offset.offset_z(fragments.z, offsets[fragments.prim])
+            pattern = stipple.snapshot(ctx)
+            if pattern is not None:
+                chunks = [fragments.take(stipple.kept(pattern, fragments)) for fragments in chunks]
         elif primitives.kind == "lines":
             chunks = [lines.rasterize(primitives.window, ctx.line.width, region, self.framebuffer.height)]
         else:
