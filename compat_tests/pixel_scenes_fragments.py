@@ -617,3 +617,40 @@ def polygon_stipple(gl: GLModule) -> None:
     gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
     gl.glDisable(gl.GL_POLYGON_STIPPLE)
     flat_quad(gl, 80, 80, 110, 110, (1.0, 0.5, 0.0, 1.0))
+
+
+# --- line stipple ----------------------------------------------------------------------------------
+
+@pixel_scene()
+def line_stipple(gl: GLModule) -> None:
+    """Stippled lines: patterns and repeat factors, GL_LINES (each restarts the pattern), a strip
+    and a loop (they carry it on), a wide line, smooth colors, and a polygon in GL_LINE mode."""
+    clear(gl, (0.0, 0.0, 0.0, 1.0))
+    ortho(gl)
+    gl.glEnable(gl.GL_LINE_STIPPLE)
+    for k, (factor, pattern) in enumerate(((1, 0x0101), (1, 0x00FF), (2, 0x1C47), (3, 0xAAAA))):
+        gl.glLineStipple(factor, pattern)
+        gl.glBegin(gl.GL_LINES)
+        gl.glColor3f(1.0, 0.3 * k, 0.2)
+        gl.glVertex2f(4.5, 6.5 + 8 * k)
+        gl.glColor3f(0.2, 0.5, 1.0)
+        gl.glVertex2f(120.5, 10.5 + 9 * k)
+        gl.glVertex2f(8.0 + 3 * k, 45.0)
+        gl.glVertex2f(30.0 + 5 * k, 120.0)
+        gl.glEnd()
+    gl.glLineStipple(1, 0x0F0F)
+    gl.glBegin(gl.GL_LINE_STRIP)
+    for x, y in ((50, 50), (70, 58), (62, 80), (90, 90), (120, 60)):
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glLineWidth(3.0)
+    gl.glLineStipple(2, 0x3F07)
+    gl.glBegin(gl.GL_LINE_LOOP)
+    for x, y in ((60, 100), (120, 100), (110, 124), (70, 120)):
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glLineWidth(1.0)
+    gl.glLineStipple(1, 0x5555)
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+    flat_quad(gl, 80, 66, 124, 94, (1.0, 1.0, 0.0, 1.0))
+    gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)

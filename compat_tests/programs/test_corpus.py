@@ -31,8 +31,6 @@ FRAME_XFAILS = {
     "aapoly": "GL_QUADS are split along the v0-v2 diagonal, Mesa's along v1-v3",
     "aargb": "line antialiasing (GL_LINE_SMOOTH coverage) is not drawn yet",
     "anti": "line antialiasing (GL_LINE_SMOOTH coverage) is not drawn yet",
-    "lines": "line stipple (GL_LINE_STIPPLE) is not drawn yet",
-    "model": "line stipple (GL_LINE_STIPPLE) is not drawn yet",
     "lesson22": "texture unit 1 (multitexture) is not drawn yet",
     "multitex": "texture unit 1 (multitexture) is not drawn yet",
     "texture3d": "3D textures (GL_TEXTURE_3D) are not drawn yet",

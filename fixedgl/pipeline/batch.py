@@ -140,6 +140,7 @@ class WindowPrimitives:
     texcoords: np.ndarray
     fog: np.ndarray | None = None
     front_facing: np.ndarray | None = None
+    stipple_resets: np.ndarray | None = None  # (M,) lines that restart the line stipple (None: all)
 
 
 class RasterSink(Protocol):

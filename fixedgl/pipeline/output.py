@@ -83,7 +83,8 @@ def draw_batch(ctx: Context, batch: VertexBatch) -> None:
     if mode in assembly.POINT_MODES:
         _points(ctx, verts, assembly.points(count)[:, None])
     elif mode in assembly.LINE_MODES:
-        _lines(ctx, verts, assembly.lines(mode, count).segments, planes)
+        found_lines = assembly.lines(mode, count)
+        _lines(ctx, verts, found_lines.segments, planes, found_lines.resets)
     else:
         # Mesa (llvmpipe) splits quads along v1-v3 when a draw goes through its draw pipeline
         # (feedback, unfilled polygons, or any vertex outside the view volume) and along v0-v2
@@ -180,7 +181,9 @@ def _points(ctx: Context, verts: Vertices, corners: np.ndarray) -> None:
     _emit(ctx, "points", _from_vertices(ctx, verts, corners[inside], inside))
 
 
-def _lines(ctx: Context, verts: Vertices, segments: np.ndarray, planes: list[np.ndarray]) -> None:
+def _lines(ctx: Context, verts: Vertices, segments: np.ndarray, planes: list[np.ndarray],
+           resets: np.ndarray) -> None:
+    """``resets``: which segments restart the line stipple (each of GL_LINES, a strip's first)."""
     inside, crossing = _split(verts, segments)
     pieces, source = [], []
     for i in crossing:
@@ -188,8 +191,10 @@ def _lines(ctx: Context, verts: Vertices, segments: np.ndarray, planes: list[np.
         if clipped is not None:
             pieces.append(clipped)
             source.append(int(i))
-    _emit(ctx, "lines", Emitted.join([_from_vertices(ctx, verts, segments[inside], inside),
-                                      _from_rows(ctx, pieces, source)]))
+    emitted = Emitted.join([_from_vertices(ctx, verts, segments[inside], inside),
+                            _from_rows(ctx, pieces, source)])
+    if emitted is not None:
+        _emit(ctx, "lines", emitted, stipple_resets=resets[emitted.source])
 
 
 def _determinant(window: np.ndarray) -> np.ndarray:
@@ -296,18 +301,22 @@ def _emit_unfilled(ctx: Context, mode: int, one: Emitted, edges: np.ndarray, sta
             if edges[corner]:
                 _emit(ctx, "points", _corner(one, [corner]))
         return
+    restart = starts_polygon  # the polygon's first edge restarts the line stipple
     for start in (2, 0, 1):
         if edges[start]:
-            _emit(ctx, "lines", _corner(one, [start, (start + 1) % 3]))
+            _emit(ctx, "lines", _corner(one, [start, (start + 1) % 3]), stipple_resets=np.array([restart]))
+            restart = False
 
 
 FLOAT32_MAX = float(np.finfo(np.float32).max)
 TOKENS = {"points": gl.GL_POINT_TOKEN, "lines": gl.GL_LINE_TOKEN, "triangles": gl.GL_POLYGON_TOKEN}
 
 
-def _emit(ctx: Context, kind: str, out: Emitted | None, front_facing: np.ndarray | None = None) -> None:
+def _emit(ctx: Context, kind: str, out: Emitted | None, front_facing: np.ndarray | None = None,
+          stipple_resets: np.ndarray | None = None) -> None:
     """Hand ``out`` to the render mode's sink; ``front_facing``: the facing of each of its
-    primitives, or of the polygon they are the edges or vertices of (None: front)."""
+    primitives, or of the polygon they are the edges or vertices of (None: front);
+    ``stipple_resets``: which of its lines restart the line stipple (None: all)."""
     if out is None or len(out.source) == 0:
         return
     # A clipped vertex whose w cancelled to (nearly) 0 has no window position GL's float32 can hold.
@@ -316,6 +325,8 @@ def _emit(ctx: Context, kind: str, out: Emitted | None, front_facing: np.ndarray
         out = out.select(finite)
         if front_facing is not None:
             front_facing = front_facing[finite]
+        if stipple_resets is not None:
+            stipple_resets = stipple_resets[finite]
         if len(out.source) == 0:
             return
     if ctx.render_mode == gl.GL_FEEDBACK:
@@ -335,4 +346,5 @@ def _emit(ctx: Context, kind: str, out: Emitted | None, front_facing: np.ndarray
         note_hit(ctx, out.window[:, :, 2])
     elif ctx.raster is not None and not ctx.enabled[gl.GL_RASTERIZER_DISCARD]:
         ctx.raster.draw(WindowPrimitives(kind, out.window, out.primary, out.secondary, out.texcoords,
-                                         fog=out.fog, front_facing=front_facing))
+                                         fog=out.fog, front_facing=front_facing,
+                                         stipple_resets=stipple_resets))

@@ -28,6 +28,7 @@ class Rasterizer:
     def __init__(self, ctx: Context, width: int, height: int) -> None:
         self._ctx = weakref.ref(ctx)
         self.framebuffer = Framebuffer(width, height)
+        self.line_stipple = stipple.LineStipple()
 
     @property
     def ctx(self) -> Context:
@@ -56,6 +57,9 @@ class Rasterizer:
             if pattern is not None:
                 chunks = [fragments.take(stipple.kept(pattern, fragments)) for fragments in chunks]
         elif primitives.kind == "lines":
+            if ctx.enabled[gl.GL_LINE_STIPPLE]:
+                line = ctx.line
+                primitives = self.line_stipple.split(primitives, line.stipple_pattern, line.stipple_repeat)
             chunks = [lines.rasterize(primitives.window, ctx.line.width, region, self.framebuffer.height)]
         else:
             chunks = [points.rasterize(primitives.window, ctx.point.size, region)]
